@@ -1,0 +1,210 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Class
+    Foam::stokesControl
+
+Description
+    Iteration control of the global steady Stokes solve (paper step 2),
+    run once per capsule time step: SIMPLE(C) iterations until the velocity
+    changes by less than a fraction of its magnitude in one iteration,
+
+    \f[
+        \max_{cells} |\vec{U}^k - \vec{U}^{k-1}|
+      < \epsilon \max_{cells} |\vec{U}^k|,
+    \f]
+
+    at least minIter and at most maxIter iterations.  Each solve starts
+    from the previous solution (warm start), so that a small change of the
+    forcing costs a few iterations.
+
+    The criterion is on the velocity itself because OpenFOAM's normalised
+    residuals are meaningless for a field that is zero up to round-off (the
+    cross-stream velocity and the pressure of a channel flow): they stay of
+    order one however converged the flow is.  They are logged all the same.
+
+    Reads the SIMPLE dictionary of fvSolution:
+    \verbatim
+    SIMPLE
+    {
+        consistent                  yes;   // SIMPLEC
+        nNonOrthogonalCorrectors    0;
+        minIter                     1;
+        maxIter                     1000;
+        tolerance                   1e-8;  // epsilon above
+        pRefCell    0;      // closed domains only
+        pRefValue   0;
+    }
+    \endverbatim
+
+SourceFiles
+    stokesControl.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef stokesControl_H
+#define stokesControl_H
+
+#include "solutionControl.H"
+#include "SolverPerformance.H"
+#include "HashTable.H"
+#include "volFields.H"
+#include "clockValue.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class stokesControl Declaration
+\*---------------------------------------------------------------------------*/
+
+class stokesControl
+:
+    public solutionControl
+{
+    // Private Data
+
+        //- The velocity whose change decides convergence
+        const volVectorField& U_;
+
+        //- Velocity at the start of the current iteration
+        vectorField U0_;
+
+        //- Convergence tolerance on the relative velocity change
+        scalar tolerance_;
+
+        //- Relative velocity change in the last iteration
+        scalar change_;
+
+        //- Fewest iterations per solve
+        label minIter_;
+
+        //- Most iterations per solve
+        label maxIter_;
+
+        //- Iterations done in the current solve
+        label iter_;
+
+        //- Iterations done in all solves
+        label totalIter_;
+
+        //- Initial residual of each field in the current iteration
+        HashTable<scalar> current_;
+
+        //- Initial residual of each field in the first iteration
+        HashTable<scalar> first_;
+
+        //- Whether the last solve met the tolerances
+        bool converged_;
+
+        //- Wall-clock time of the last solve
+        clockValue startTime_;
+        scalar lastSolveTime_;
+
+
+    // Private Member Functions
+
+        //- No copy construct
+        stokesControl(const stokesControl&) = delete;
+
+        //- No copy assignment
+        void operator=(const stokesControl&) = delete;
+
+
+protected:
+
+        //- Read controls from fvSolution
+        virtual bool read();
+
+        //- True if the last iteration changed U by less than the tolerance
+        virtual bool criteriaSatisfied();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("stokesControl");
+
+
+    // Constructors
+
+        //- Construct from the velocity and the fvSolution sub-dictionary name
+        explicit stokesControl
+        (
+            const volVectorField& U,
+            const word& dictName = "SIMPLE"
+        );
+
+
+    //- Destructor
+    virtual ~stokesControl() = default;
+
+
+    // Member Functions
+
+        //- Begin one global solve
+        void start();
+
+        //- True while another iteration of the current solve is needed;
+        //- reports the solve when it ends
+        virtual bool loop();
+
+        //- Record the solver performance of the first solve of a field in
+        //- the current iteration (for the log)
+        template<class Type>
+        void store(const SolverPerformance<Type>& perf);
+
+        //- Iterations of the last (or current) solve
+        label nIter() const
+        {
+            return iter_;
+        }
+
+        //- Iterations of all solves so far
+        label totalIter() const
+        {
+            return totalIter_;
+        }
+
+        //- Relative velocity change of the last iteration
+        scalar change() const
+        {
+            return change_;
+        }
+
+        //- Did the last solve meet the tolerance
+        bool converged() const
+        {
+            return converged_;
+        }
+
+        //- Wall-clock seconds of the last solve
+        scalar lastSolveTime() const
+        {
+            return lastSolveTime_;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "stokesControlTemplates.C"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
