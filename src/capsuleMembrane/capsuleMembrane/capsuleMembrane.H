@@ -1,0 +1,343 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Class
+    Foam::capsuleMembrane
+
+Group
+    grpCapsuleMembrane
+
+Description
+    The elastic membrane of one capsule (paper section 2.2, after Zhao et
+    al. 2010): a closed surface x(theta, phi) stored as spherical-harmonic
+    coefficients of degree < N, loaded by a hyperelastic law (membraneLaw)
+    and a linear isotropic bending moment.
+
+    The membrane points are the N x 2N grid (Gauss-Legendre colatitudes,
+    equispaced longitudes); the forces are computed on a finer M x 2M grid
+    (de-aliasing) and truncated back to degree < N.  The force density that
+    the membrane exerts on the fluid (minus the load f of eqs. 11-12) is
+
+    \f[
+        \vec{F} = \nabla_s\cdot\left(\tau^{\alpha\beta}\vec{a}_\alpha
+            \vec{a}_\beta + Q^\alpha\vec{a}_\alpha\vec{n}\right)
+        = \nabla_s\cdot\boldsymbol{\tau} + (Q^\alpha_{|\alpha})\,\vec{n}
+          - b^\beta_\alpha Q^\alpha\vec{a}_\beta,
+    \f]
+
+    with the tension tau of eq. (9), the bending moment
+    \f$M^\alpha_\beta = -E_B(b^\alpha_\beta - B^\alpha_\beta)\f$ about the
+    reference curvature B and the transverse shear
+    \f$Q^\beta = M^{\alpha\beta}_{|\alpha}\f$ of eq. (10).  Surface
+    divergences are taken of Cartesian tensor fields, which are smooth on
+    the sphere: \f$\nabla_s\cdot\mathbf{T} = \vec{a}^\alpha\cdot
+    \partial_\alpha\mathbf{T}\f$, the derivatives by spherical harmonics.
+    A sphere of radius R under isotropic tension T gives F = -(2T/R) n,
+    inward (Laplace).  No bending term is computed when E_B = 0.
+
+    Point forces: f_p = w_p (F J)_p on the N grid, (F J) truncated to
+    degree < N, so that sum_p f_p = int F dA and sum_p f_p.dx_p =
+    int F.dx dA exactly for any displacement dx of degree < N.
+
+    See docs/membrane.md for the equations and their derivations.
+
+Usage
+    In the capsule's dictionary:
+    \verbatim
+    N               16;         // degree < N (4 <= N <= 64)
+    M               32;         // de-aliasing grid, M >= N (default 2N)
+    law             neoHookean; // or Skalak (then also C)
+    Es              1;          // surface shear modulus
+    bendingModulus  0;          // E_B
+    inflation       0;          // initial radius / reference radius - 1
+    filterStrength  0;          // exponential filter of the positions
+    filterOrder     16;
+    referenceShape  { type sphere; radius 1; }
+    \endverbatim
+
+SourceFiles
+    capsuleMembrane.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef capsuleMembrane_H
+#define capsuleMembrane_H
+
+#include "sphericalHarmonicTransform.H"
+#include "surfaceGeometry.H"
+#include "membraneLaw.H"
+#include "referenceShape.H"
+#include "vectorField.H"
+#include "pointField.H"
+
+#include <memory>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class capsuleMembrane Declaration
+\*---------------------------------------------------------------------------*/
+
+class capsuleMembrane
+{
+public:
+
+    //- Extremes of the last force evaluation (fine grid)
+    struct diagnostics
+    {
+        scalar maxTension = 0;          //!< largest principal tension
+        scalar minTension = 0;          //!< smallest principal tension
+        scalar maxDilation = 1;         //!< largest local area ratio J_s
+        scalar minDilation = 1;         //!< smallest local area ratio
+        scalar maxForceDensity = 0;     //!< largest |F| (coarse grid)
+    };
+
+    //- Point data of the last force evaluation on the fine grid (output)
+    struct surfaceFields
+    {
+        std::vector<vector> force;      //!< force density on the fluid
+        std::vector<scalar> T1, T2;     //!< principal tensions
+        std::vector<scalar> dilation;   //!< local area ratio J_s
+        std::vector<scalar> meanCurvature;
+    };
+
+    //- Supported degree bounds
+    static const label minN = 4;
+    static const label maxN = 64;
+
+
+private:
+
+    // Private Data
+
+        //- Degree bound of the membrane and of the de-aliasing grid
+        label N_, M_;
+
+        //- Transforms of degree < N and < M (shared between capsules)
+        std::shared_ptr<const sphericalHarmonicTransform> coarse_, fine_;
+
+        //- Hyperelastic law
+        autoPtr<membraneLaw> law_;
+
+        //- Bending modulus E_B
+        scalar EB_;
+
+        //- Filter factors per degree applied to the positions (empty: none)
+        std::vector<double> filter_;
+
+        //- Reference state at the fine grid points
+        struct referencePoint
+        {
+            scalar Gu11, Gu12, Gu22;    //!< inverse metric A^ab
+            scalar det;                 //!< |A_ab|
+            scalar B11, B12, B21, B22;  //!< mixed curvature B^a_b
+            scalar J;                   //!< reference area element J_0
+        };
+        std::vector<referencePoint> ref_;
+
+        //- Reference area and volume
+        scalar refArea_, refVolume_;
+
+        //- Current coefficients of x, y, z (3 N^2)
+        std::vector<double> coeffs_;
+
+        //- Results of the last force evaluation
+        vectorField pointForces_;
+        vectorField forceDensity_;
+        diagnostics diag_;
+        surfaceFields fields_;
+
+
+    // Private Member Functions
+
+        //- Shared transform of degree < L
+        static std::shared_ptr<const sphericalHarmonicTransform>
+        transform(const label L);
+
+        //- Compute the reference state from its coefficients
+        void setReference(const std::vector<double>& refCoeffs);
+
+        //- Coefficients of shape(theta, phi)*scale + centre, degree < N
+        std::vector<double> shapeCoefficients
+        (
+            const referenceShape& shape,
+            const scalar scale,
+            const point& centre
+        ) const;
+
+        //- Check N, M
+        void checkDegrees() const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the capsule's dictionary and its centre
+        capsuleMembrane(const dictionary& dict, const point& centre);
+
+        //- Construct from components
+        capsuleMembrane
+        (
+            const label N,
+            const label M,
+            const membraneLaw& law,
+            const scalar bendingModulus,
+            const referenceShape& shape,
+            const point& centre,
+            const scalar inflation = 0
+        );
+
+        //- Copy construct
+        capsuleMembrane(const capsuleMembrane& cm);
+
+
+    //- Destructor
+    ~capsuleMembrane() = default;
+
+
+    // Member Functions
+
+        // Access
+
+            label N() const
+            {
+                return N_;
+            }
+
+            label M() const
+            {
+                return M_;
+            }
+
+            //- Number of membrane points, N x 2N
+            label nPoints() const
+            {
+                return coarse_->nPoints();
+            }
+
+            const sphericalHarmonicTransform& coarseTransform() const
+            {
+                return *coarse_;
+            }
+
+            const sphericalHarmonicTransform& fineTransform() const
+            {
+                return *fine_;
+            }
+
+            const membraneLaw& law() const
+            {
+                return *law_;
+            }
+
+            scalar bendingModulus() const
+            {
+                return EB_;
+            }
+
+            //- Coefficients of x, y, z (3 N^2, field-major)
+            const std::vector<double>& coefficients() const
+            {
+                return coeffs_;
+            }
+
+            //- Set the coefficients (e.g. at restart)
+            void setCoefficients(const std::vector<double>& c);
+
+
+        // Positions
+
+            //- Membrane points (N x 2N grid, latitude-major)
+            tmp<pointField> points() const;
+
+            //- Set the membrane from its points: analysis onto degree < N,
+            //  then the filter if any
+            void setPoints(const pointField& x);
+
+            //- Set the exponential filter of the positions (strength 0: none)
+            void setFilter(const scalar strength, const label order);
+
+
+        // Mechanics
+
+            //- Compute the forces on the fluid (optionally only the elastic
+            //  or only the bending part)
+            void computeForces
+            (
+                const bool elastic = true,
+                const bool bending = true
+            );
+
+            //- Point forces on the fluid at the membrane points (last
+            //  computeForces)
+            const vectorField& pointForces() const
+            {
+                return pointForces_;
+            }
+
+            //- Force density on the fluid per unit area at the points
+            const vectorField& forceDensity() const
+            {
+                return forceDensity_;
+            }
+
+            //- Extremes of the last force evaluation
+            const diagnostics& diag() const
+            {
+                return diag_;
+            }
+
+            //- Point data of the last force evaluation on the fine grid
+            const surfaceFields& fineFields() const
+            {
+                return fields_;
+            }
+
+            //- Total elastic strain energy, int W dA_0
+            scalar strainEnergy() const;
+
+
+        // Shape
+
+            //- Geometry of the current surface on the fine grid
+            surfaceGeometry geometry(const bool curvature = false) const;
+
+            scalar referenceArea() const
+            {
+                return refArea_;
+            }
+
+            scalar referenceVolume() const
+            {
+                return refVolume_;
+            }
+
+
+        // Write
+
+            //- Write the settings (not the state) in dictionary form
+            void writeSettings(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
