@@ -52,11 +52,18 @@ volVectorField U
 
 #include "createPhi.H"
 
-stokesControl stokes(U);
+stokesControl stokes(U, p);
 
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p, stokes.dict(), pRefCell, pRefValue);
 mesh.setFluxRequired(p.name());
+
+// The capsules, when the case has constant/capsuleProperties
+autoPtr<capsuleCloud> capsules;
+if (capsuleCloud::present(mesh))
+{
+    capsules.reset(new capsuleCloud(U, nu));
+}
 
 #include "createFvOptions.H"

@@ -26,16 +26,27 @@ Description
         \f]
 
     solved by SIMPLE(C) iterations with the body force \f$\rho_g\f$ from
-    fvOptions, warm-started from the previous solution at each time step.
+    fvOptions (capsuleForce), warm-started from the previous solution at
+    each time step, with the boundary values u_wall - u_local of the
+    ggemVelocity condition.  Each time step follows the algorithm of the
+    paper (section 2.2):
 
-    Without capsules the solver computes the steady background flow and
-    stops when it has converged.
+      1. local velocity u_l at the membrane points from the forces f;
+      2. global velocity u_g on the mesh, interpolated to the points;
+      3. the membrane points move with u_l + u_g (AB2 or Euler);
+      4. the force density f of each membrane;
+      5. the global forcing rho_g and the boundary corrections;
+      6. repeat.
+
+    Without capsules (no constant/capsuleProperties) the solver computes the
+    steady background flow and stops when it has converged.
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "fvOptions.H"
 #include "stokesControl.H"
+#include "capsuleCloud.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -58,25 +69,46 @@ int main(int argc, char *argv[])
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+    if (capsules)
+    {
+        // Steps 4 and 5 for the initial shapes
+        capsules->computeForces();
+        capsules->updateGlobalForcing();
+    }
+
+    #include "createProgress.H"
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.loop())
     {
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        // 2. The global Stokes problem
         #include "globalSolve.H"
 
-        if (stokes.converged())
+        if (capsules && capsules->moving())
         {
-            // Background flow only: the steady solution is reached
+            // 1, 3. Membrane velocity u_l + u_g, move the points
+            capsules->move(U);
+
+            // 4. Force density of the membranes
+            capsules->computeForces();
+
+            // 5. Global forcing and boundary corrections
+            capsules->updateGlobalForcing();
+
+            capsules->reportTimings(stokes.lastSolveTime());
+        }
+        else if (stokes.converged())
+        {
+            // Nothing moves: the steady solution is reached
             runTime.writeAndEnd();
         }
-        else
-        {
-            runTime.write();
-        }
 
-        runTime.printExecutionTime(Info);
+        runTime.write();
+
+        #include "reportProgress.H"
     }
 
     Info<< "End\n" << endl;

@@ -29,6 +29,7 @@ bool Foam::stokesControl::read()
     const dictionary solutionDict(this->dict());
 
     tolerance_ = solutionDict.get<scalar>("tolerance");
+    extrapolate_ = solutionDict.getOrDefault<bool>("extrapolate", false);
     minIter_ = solutionDict.getOrDefault<label>("minIter", 1);
     maxIter_ = solutionDict.getOrDefault<label>("maxIter", 1000);
 
@@ -65,12 +66,18 @@ bool Foam::stokesControl::criteriaSatisfied()
 
 Foam::stokesControl::stokesControl
 (
-    const volVectorField& U,
+    volVectorField& U,
+    volScalarField& p,
     const word& dictName
 )
 :
     solutionControl(const_cast<fvMesh&>(U.mesh()), dictName),
     U_(U),
+    p_(p),
+    extrapolate_(false),
+    Uprev_(),
+    pprev_(),
+    nSolves_(0),
     U0_(U.primitiveField()),
     tolerance_(1e-8),
     change_(GREAT),
@@ -91,6 +98,7 @@ Foam::stokesControl::stokesControl
         << (consistent_ ? " SIMPLEC" : " SIMPLE")
         << " iterations," << nl
         << "    until max|U - U_previous| < " << tolerance_ << " max|U|"
+        << (extrapolate_ ? ", from the extrapolation of the last two" : "")
         << nl << endl;
 }
 
@@ -100,6 +108,37 @@ Foam::stokesControl::stokesControl
 void Foam::stokesControl::start()
 {
     read();
+
+    if (extrapolate_)
+    {
+        // U is the solution of the last solve, Uprev that of the one before
+        // (the first solve starts from the initial fields, which are no
+        // solution: extrapolate from the third solve on)
+        const Time& runTime = U_.time();
+        if (Uprev_.valid() && nSolves_ >= 2)
+        {
+            // U + (dt/dt0)(U - U_prev): second-order initial guess
+            const scalar r = runTime.deltaTValue()/runTime.deltaT0Value();
+            const volVectorField U0(U_);
+            const volScalarField p0(p_);
+            U_ += r*(U0 - Uprev_());
+            p_ += r*(p0 - pprev_());
+            Uprev_() = U0;
+            pprev_() = p0;
+        }
+        else if (Uprev_.valid())
+        {
+            Uprev_() = U_;
+            pprev_() = p_;
+        }
+        else
+        {
+            Uprev_.reset(new volVectorField("Uprev", U_));
+            pprev_.reset(new volScalarField("pprev", p_));
+        }
+    }
+    ++nSolves_;
+
     iter_ = 0;
     current_.clear();
     first_.clear();

@@ -23,7 +23,10 @@ Description
 
     at least minIter and at most maxIter iterations.  Each solve starts
     from the previous solution (warm start), so that a small change of the
-    forcing costs a few iterations.
+    forcing costs a few iterations; with 'extrapolate' it starts from the
+    linear extrapolation in time of the last two solutions,
+    U + (dt/dt0)(U - U_previous), whose error is second order in the time
+    step instead of first.
 
     The criterion is on the velocity itself because OpenFOAM's normalised
     residuals are meaningless for a field that is zero up to round-off (the
@@ -39,6 +42,7 @@ Description
         minIter                     1;
         maxIter                     1000;
         tolerance                   1e-8;  // epsilon above
+        extrapolate                 yes;   // default no
         pRefCell    0;      // closed domains only
         pRefValue   0;
     }
@@ -56,6 +60,7 @@ SourceFiles
 #include "SolverPerformance.H"
 #include "HashTable.H"
 #include "volFields.H"
+#include "autoPtr.H"
 #include "clockValue.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -74,7 +79,20 @@ class stokesControl
     // Private Data
 
         //- The velocity whose change decides convergence
-        const volVectorField& U_;
+        volVectorField& U_;
+
+        //- The pressure
+        volScalarField& p_;
+
+        //- Start from the extrapolation of the last two solutions
+        bool extrapolate_;
+
+        //- The solutions of the last solve (for the extrapolation)
+        autoPtr<volVectorField> Uprev_;
+        autoPtr<volScalarField> pprev_;
+
+        //- Number of solves started
+        label nSolves_;
 
         //- Velocity at the start of the current iteration
         vectorField U0_;
@@ -137,10 +155,12 @@ public:
 
     // Constructors
 
-        //- Construct from the velocity and the fvSolution sub-dictionary name
-        explicit stokesControl
+        //- Construct from the velocity, the pressure and the fvSolution
+        //  sub-dictionary name
+        stokesControl
         (
-            const volVectorField& U,
+            volVectorField& U,
+            volScalarField& p,
             const word& dictName = "SIMPLE"
         );
 
@@ -151,7 +171,7 @@ public:
 
     // Member Functions
 
-        //- Begin one global solve
+        //- Begin one global solve (and extrapolate the initial guess)
         void start();
 
         //- True while another iteration of the current solve is needed;

@@ -1,0 +1,145 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "periodicLattice.H"
+#include "cyclicPolyPatch.H"
+#include "processorCyclicPolyPatch.H"
+#include "ListOps.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::periodicLattice::periodicLattice(const polyMesh& mesh)
+:
+    periods_(),
+    domain_(mesh.points(), true)
+{
+    // Unit normals of the periodic patches present on this processor
+    DynamicList<vector> dirs;
+    for (const polyPatch& pp : mesh.boundaryMesh())
+    {
+        const bool cyclic = isA<cyclicPolyPatch>(pp);
+        const bool procCyclic = isA<processorCyclicPolyPatch>(pp);
+        if (!(cyclic || procCyclic) || pp.empty())
+        {
+            continue;
+        }
+        if (cyclic)
+        {
+            const cyclicPolyPatch& cpp = refCast<const cyclicPolyPatch>(pp);
+            if (!cpp.parallel())
+            {
+                FatalErrorInFunction
+                    << "cyclic patch " << pp.name() << " is rotational: only "
+                    << "translational periodicity is supported"
+                    << exit(FatalError);
+            }
+        }
+        vector d = pp.faceNormals()[0];
+        // one sign per direction
+        if (d.x() < -SMALL || (mag(d.x()) <= SMALL && (d.y() < -SMALL
+            || (mag(d.y()) <= SMALL && d.z() < 0))))
+        {
+            d = -d;
+        }
+        bool found = false;
+        for (const vector& e : dirs)
+        {
+            found = found || mag(e - d) < 1e-6;
+        }
+        if (!found)
+        {
+            dirs.append(d);
+        }
+    }
+
+    // All processors agree on the directions
+    List<List<vector>> allDirs(Pstream::nProcs());
+    allDirs[Pstream::myProcNo()] = dirs;
+    Pstream::gatherList(allDirs);
+    Pstream::scatterList(allDirs);
+
+    DynamicList<vector> unique;
+    for (const List<vector>& ds : allDirs)
+    {
+        for (const vector& d : ds)
+        {
+            bool found = false;
+            for (const vector& e : unique)
+            {
+                found = found || mag(e - d) < 1e-6;
+            }
+            if (!found)
+            {
+                unique.append(d);
+            }
+        }
+    }
+
+    periods_.setSize(unique.size());
+    forAll(unique, i)
+    {
+        const scalarField s(mesh.points() & unique[i]);
+        const scalar L = gMax(s) - gMin(s);
+        periods_[i] = L*unique[i];
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::List<Foam::vector> Foam::periodicLattice::shifts
+(
+    const boundBox& sources,
+    const scalar range
+) const
+{
+    // Enlarged domain: a shifted source matters if within range of it
+    boundBox target(domain_);
+    target.inflate(0);
+    target.min() -= vector::uniform(range);
+    target.max() += vector::uniform(range);
+
+    labelList nMax(periods_.size(), 0);
+    forAll(periods_, i)
+    {
+        // enough images to cover the range on both sides
+        nMax[i] = label(std::ceil((range + mag(sources.span()))/mag(periods_[i]))) + 1;
+    }
+
+    DynamicList<vector> out;
+    const label n0 = (periods_.size() > 0 ? nMax[0] : 0);
+    const label n1 = (periods_.size() > 1 ? nMax[1] : 0);
+    const label n2 = (periods_.size() > 2 ? nMax[2] : 0);
+    for (label i = -n0; i <= n0; ++i)
+    {
+        for (label j = -n1; j <= n1; ++j)
+        {
+            for (label k = -n2; k <= n2; ++k)
+            {
+                vector s(Zero);
+                if (periods_.size() > 0) s += i*periods_[0];
+                if (periods_.size() > 1) s += j*periods_[1];
+                if (periods_.size() > 2) s += k*periods_[2];
+
+                const boundBox moved(sources.min() + s, sources.max() + s);
+                if (moved.overlaps(target))
+                {
+                    out.append(s);
+                }
+            }
+        }
+    }
+    return List<vector>(std::move(out));
+}
+
+
+// ************************************************************************* //

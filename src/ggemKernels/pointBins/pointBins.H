@@ -1,0 +1,115 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Class
+    Foam::pointBins
+
+Group
+    grpGgemKernels
+
+Description
+    A cell list: the points sorted into a uniform grid of cubic bins no
+    smaller than the search radius, so that the neighbours of any position
+    within that radius are found in the 27 surrounding bins.  Building costs
+    O(n) (counting sort); a query costs the number of points in 27 bins.
+
+    Plain numerical kernel: OpenFOAM vector types only, no mesh.
+
+SourceFiles
+    pointBins.C
+    pointBinsTemplates.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef pointBins_H
+#define pointBins_H
+
+#include "pointField.H"
+#include "boundBox.H"
+
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class pointBins Declaration
+\*---------------------------------------------------------------------------*/
+
+class pointBins
+{
+    // Private Data
+
+        //- The points, in bin order
+        pointField points_;
+
+        //- Original index of each sorted point
+        labelList index_;
+
+        //- Lower corner of the bin grid
+        point origin_;
+
+        //- Bin size
+        scalar h_;
+
+        //- Bins per direction
+        label nx_, ny_, nz_;
+
+        //- First sorted point of each bin (size nBins + 1)
+        labelList start_;
+
+
+    // Private Member Functions
+
+        //- Bin coordinates of a position, clipped to the grid
+        inline label coord(const scalar x, const scalar o, const label n) const;
+
+
+public:
+
+    // Constructors
+
+        //- Sort points into bins of size at least binSize
+        pointBins(const UList<point>& points, const scalar binSize);
+
+
+    // Member Functions
+
+        //- Number of points
+        label size() const
+        {
+            return points_.size();
+        }
+
+        //- Bounding box of the points
+        boundBox bounds() const;
+
+        //- Call op(i, r, r2) for every point i with |x - p_i| < radius
+        //  (radius no larger than the bin size), r = x - p_i
+        template<class Op>
+        void forNeighbours(const point& x, const scalar radius, Op op) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "pointBinsTemplates.C"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

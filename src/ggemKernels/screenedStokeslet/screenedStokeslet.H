@@ -1,0 +1,176 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Class
+    Foam::screenedStokeslet
+
+Group
+    grpGgemKernels
+
+Description
+    The kernels of the General Geometry Ewald-like Method (Hernandez-Ortiz,
+    de Pablo & Graham 2007; paper eqs. 3-4) for a fluid of viscosity eta.
+
+    The point force f is split as f delta = f (delta - g) + f g with the
+    screening function of eq. (3),
+
+    \f[
+        g_\alpha(r) = \frac{\alpha^3}{\pi^{3/2}} e^{-\alpha^2 r^2}
+                      \left(\tfrac{5}{2} - \alpha^2 r^2\right),
+        \qquad \int g_\alpha\,dV = 1.
+    \f]
+
+    The Stokes flow of the force f g_s (s = alpha or xi) is G_s(r).f with
+
+    \f[
+        \mathbf{G}_s(\vec{r}) = \frac{1}{8\pi\eta}\left[
+            (\mathbf{I} + \hat{r}\hat{r})\frac{\mathrm{erf}(s r)}{r}
+          + (\mathbf{I} - \hat{r}\hat{r})\frac{2 s}{\sqrt{\pi}}
+            e^{-s^2 r^2}\right],
+        \qquad \mathbf{G}_s(0) = \frac{1}{8\pi\eta}\frac{4 s}{\sqrt\pi}
+            \mathbf{I},
+    \f]
+
+    which tends to the Stokeslet as s goes to infinity.  The singular local
+    kernel of eq. (4) is the Stokeslet minus G_alpha; regularised, as in the
+    paper, by spreading each force over the width 1/xi (xi > alpha):
+
+    \f[
+        \mathbf{G}_l(\vec{r}) = \mathbf{G}_\xi(\vec{r})
+            - \mathbf{G}_\alpha(\vec{r}),
+    \f]
+
+    finite at r = 0.  The total velocity (local part plus the global part
+    solved on the mesh with the forcing f g_alpha) is then the Stokes flow
+    of the forces spread over 1/xi: exact Stokeslets beyond a few 1/xi.
+    Beyond the cut-off r_c = c/alpha (c = 4 by default) the local kernel is
+    below 5e-7 of its near value and is neglected.
+
+    Plain numerical kernel: OpenFOAM vector types only, no mesh.
+
+SourceFiles
+    screenedStokeslet.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef screenedStokeslet_H
+#define screenedStokeslet_H
+
+#include "vector.H"
+#include "symmTensor.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class screenedStokeslet Declaration
+\*---------------------------------------------------------------------------*/
+
+class screenedStokeslet
+{
+    // Private Data
+
+        //- Viscosity
+        scalar eta_;
+
+        //- Screening parameter alpha
+        scalar alpha_;
+
+        //- Regularisation parameter xi (> alpha)
+        scalar xi_;
+
+        //- Cut-off radius
+        scalar cutoff_;
+
+        //- 1/(8 pi eta)
+        scalar c8_;
+
+
+    // Private Member Functions
+
+        //- Radial functions of G_s: G = (A I + B rhat rhat)/(8 pi eta)
+        static void radial
+        (
+            const scalar s,
+            const scalar r,
+            scalar& A,
+            scalar& B
+        );
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the viscosity, alpha, xi and the cut-off in units
+        //  of 1/alpha
+        screenedStokeslet
+        (
+            const scalar eta,
+            const scalar alpha,
+            const scalar xi,
+            const scalar cutoffFactor = 4
+        );
+
+
+    // Member Functions
+
+        scalar viscosity() const
+        {
+            return eta_;
+        }
+
+        scalar alpha() const
+        {
+            return alpha_;
+        }
+
+        scalar xi() const
+        {
+            return xi_;
+        }
+
+        //- Cut-off radius of the local kernel and of the screening
+        scalar cutoff() const
+        {
+            return cutoff_;
+        }
+
+        //- Screening function g_alpha at squared distance r2 (eq. 3)
+        scalar screening(const scalar r2) const;
+
+        //- Regularised local kernel G_xi - G_alpha at r
+        symmTensor local(const vector& r) const;
+
+        //- Local velocity G_l(r).f (zero beyond the cut-off)
+        vector localVelocity(const vector& r, const vector& f) const;
+
+        //- G_alpha: the flow of the global forcing f g_alpha, at r
+        symmTensor global(const vector& r) const;
+
+        //- G_xi: the total (regularised) flow, at r
+        symmTensor regularised(const vector& r) const;
+
+        //- The singular Stokeslet (r > 0)
+        symmTensor stokeslet(const vector& r) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
