@@ -84,8 +84,11 @@ int main(int argc, char *argv[])
     {
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        // 2. The global Stokes problem
-        #include "globalSolve.H"
+        // 2. The global Stokes problem (none for unbounded flow)
+        if (!capsules || !capsules->freeSpace())
+        {
+            #include "globalSolve.H"
+        }
 
         if (capsules && capsules->moving())
         {

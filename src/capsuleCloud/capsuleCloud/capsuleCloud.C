@@ -165,6 +165,22 @@ void Foam::capsuleCloud::readSettings()
     gradDir_ = plane.getOrDefault<vector>("gradientDirection", vector(0, 1, 0));
 
     writeTotalVelocity_ = dict_.getOrDefault<bool>("writeTotalVelocity", false);
+
+    SI_ = dict_.isDict("SI");
+
+    freeSpace_ = dict_.isDict("freeSpace");
+    if (freeSpace_)
+    {
+        backgroundGradient_ =
+            dict_.subDict("freeSpace").get<tensor>("backgroundGradient");
+        if (mag(tr(backgroundGradient_)) > 1e-12*(mag(backgroundGradient_) + VSMALL))
+        {
+            FatalIOErrorInFunction(dict_.subDict("freeSpace"))
+                << "backgroundGradient must be traceless (incompressible), "
+                << "got trace " << tr(backgroundGradient_)
+                << exit(FatalIOError);
+        }
+    }
     const word vc(dict_.getOrDefault<word>("volumeCorrection", "flux"));
     if (vc == "none")
     {
@@ -215,6 +231,31 @@ void Foam::capsuleCloud::readSettings()
     fixedPoints_.transfer(fp);
     fixedForces_.transfer(ff);
 
+    // Scales of the SI output: the stress scale is Es/length, the time
+    // scale eta length/Es (both with the first capsule's Es in the case's
+    // units and in SI)
+    if (SI_ && !capsules_.empty())
+    {
+        const dictionary& si = dict_.subDict("SI");
+        const scalar etaSI = si.get<scalar>("viscosity");
+        lengthSI_ = si.get<scalar>("length");
+        const scalar EsSI = si.get<scalar>("Es");
+        if (etaSI <= 0 || lengthSI_ <= 0 || EsSI <= 0)
+        {
+            FatalIOErrorInFunction(si)
+                << "SI: viscosity, length and Es must be positive"
+                << exit(FatalIOError);
+        }
+        const scalar Es = capsules_[0].membrane->law().Es();
+        tensionSI_ = EsSI/Es;
+        stressSI_ = tensionSI_/lengthSI_;
+        timeSI_ = (etaSI*lengthSI_/EsSI)/(eta_/Es);
+    }
+    else
+    {
+        SI_ = false;
+    }
+
     if (capsules_.empty() && fixedPoints_.empty())
     {
         FatalIOErrorInFunction(dict_)
@@ -244,11 +285,31 @@ Foam::PtrList<Foam::vectorField> Foam::capsuleCloud::membraneVelocities
     }
 
     clockValue clock(true);
-    vectorField u(localVelocity(x));
-    timings_.local += lap(clock);
+    vectorField u(x.size(), Zero);
+    vectorField ug(x.size(), Zero);
+    if (freeSpace_)
+    {
+        // Direct sum of the regularised Stokeslets of all points
+        const screenedStokeslet& G = *kernel_;
+        forAll(x, p)
+        {
+            vector up = backgroundGradient_ & x[p];
+            forAll(sources_, i)
+            {
+                up += G.regularisedVelocity(x[p] - sources_[i], sourceForces_[i]);
+            }
+            u[p] = up;
+        }
+        timings_.local += lap(clock);
+    }
+    else
+    {
+        u = localVelocity(x);
+        timings_.local += lap(clock);
 
-    const vectorField ug(globalVelocity(U, x));
-    timings_.interpolation += lap(clock);
+        ug = globalVelocity(U, x);
+        timings_.interpolation += lap(clock);
+    }
 
     if (debug)
     {
@@ -346,6 +407,13 @@ Foam::capsuleCloud::capsuleCloud
     flowDir_(1, 0, 0),
     gradDir_(0, 1, 0),
     writeTotalVelocity_(false),
+    SI_(false),
+    lengthSI_(1),
+    timeSI_(1),
+    stressSI_(1),
+    tensionSI_(1),
+    freeSpace_(false),
+    backgroundGradient_(Zero),
     volumeCorrection_(volumeCorrectionType::flux),
     capsules_(),
     fixedPoints_(),
@@ -386,6 +454,11 @@ Foam::capsuleCloud::capsuleCloud
 
     openOutput();
 
+    if (freeSpace_)
+    {
+        Info<< "Capsules: unbounded flow u = L.x + sum G_xi.f without the "
+            << "mesh, L = " << backgroundGradient_ << nl;
+    }
     Info<< "Capsules: " << capsules_.size() << ", fixed point forces "
         << fixedPoints_.size() << ", GGEM alpha "
         << kernel_->alpha() << ", xi " << kernel_->xi() << ", cut-off "
@@ -444,6 +517,14 @@ void Foam::capsuleCloud::updateGlobalForcing()
     }
     pts.append(fixedPoints_);
     fs.append(fixedForces_);
+
+    if (freeSpace_)
+    {
+        sources_.transfer(pts);
+        sourceForces_.transfer(fs);
+        timings_.spreading += lap(clock);
+        return;
+    }
 
     // With their periodic images within the cut-off of the domain
     const boundBox bb(pts, false);

@@ -64,6 +64,16 @@ Usage
         gradientDirection   (0 1 0);
     }
     writeTotalVelocity  yes;    // write Utotal = U + u_l at write times
+    SI                          // optional: also write the series in SI
+    {
+        viscosity   1e-3;       // eta of the fluid [Pa s]
+        length      5e-6;       // one length unit of the case [m]
+        Es          2.1e-6;     // Es of the first capsule [N/m]
+    }
+    freeSpace                   // optional: unbounded flow, no mesh solve
+    {
+        backgroundGradient  (0 1 0 0 0 0 0 0 0);  // u = L.x: shear u_x = y
+    }
     volumeCorrection    flux;   // none | flux | volume (docs/coupling.md)
     pointForces                 // optional fixed regularised point forces
     {
@@ -181,6 +191,18 @@ private:
 
         //- Plane of the Taylor parameter
         vector flowDir_, gradDir_;
+
+        //- Physical units of the output (optional SI dictionary): metres per
+        //  length unit, seconds per time unit, pascals per unit of force
+        //  density, newtons per metre per unit of tension
+        bool SI_;
+        scalar lengthSI_, timeSI_, stressSI_, tensionSI_;
+
+        //- Unbounded flow without mesh: u = L.x + sum_i G_xi(x - x_i).f_i
+        //  (the GGEM split of the regularised Stokeslet undone), with the
+        //  imposed velocity gradient L
+        bool freeSpace_;
+        tensor backgroundGradient_;
 
         //- Write U + u_l at write times
         bool writeTotalVelocity_;
@@ -305,6 +327,12 @@ public:
             bool moving() const
             {
                 return !capsules_.empty();
+            }
+
+            //- Unbounded flow without the mesh (no global solve needed)
+            bool freeSpace() const
+            {
+                return freeSpace_;
             }
 
             //- The GGEM kernels

@@ -107,7 +107,18 @@ void Foam::capsuleCloud::openOutput()
             << gradDir_ << nl
             << "# Time cx cy cz ux uy uz D inclination areaRatio volumeRatio"
             << " maxDilation minDilation maxTension minTension maxForce"
-            << " volumeFlux volumeCorrected" << endl;
+            << " volumeFlux volumeCorrected";
+        if (SI_)
+        {
+            os  << " timeSI cxUm cyUm czUm maxTensionSI maxForcePa";
+        }
+        os  << endl;
+        if (SI_)
+        {
+            os  << "# SI columns: s, micrometres, N/m, Pa (scales: "
+                << timeSI_ << " s, " << lengthSI_ << " m, " << stressSI_
+                << " Pa per unit)" << endl;
+        }
 
         c.vtk.reset(new membraneVTKWriter(caseDir/"VTK"/(c.name + ".vtp.series")));
     }
@@ -164,7 +175,15 @@ void Foam::capsuleCloud::writeTimeSeries
             << ' ' << d.maxDilation << ' ' << d.minDilation << ' '
             << d.maxTension << ' ' << d.minTension << ' '
             << d.maxForceDensity << ' ' << c.volumeFlux << ' '
-            << c.volumeCorrected << endl;
+            << c.volumeCorrected;
+        if (SI_)
+        {
+            os  << ' ' << time*timeSI_ << ' ' << 1e6*lengthSI_*centre.x()
+                << ' ' << 1e6*lengthSI_*centre.y() << ' '
+                << 1e6*lengthSI_*centre.z() << ' ' << d.maxTension*tensionSI_
+                << ' ' << d.maxForceDensity*stressSI_;
+        }
+        os  << endl;
     }
 
     timings_.output += clock.elapsed();

@@ -137,6 +137,24 @@ Foam::symmTensor Foam::screenedStokeslet::regularised(const vector& r) const
 }
 
 
+Foam::vector Foam::screenedStokeslet::regularisedVelocity
+(
+    const vector& r,
+    const vector& f
+) const
+{
+    const scalar r2 = magSqr(r);
+    const scalar mr = std::sqrt(r2);
+    scalar A, B;
+    radial(xi_, mr, A, B);
+    if (mr < VSMALL)
+    {
+        return c8_*A*f;
+    }
+    return c8_*(A*f + (B/r2*(r & f))*r);
+}
+
+
 Foam::symmTensor Foam::screenedStokeslet::stokeslet(const vector& r) const
 {
     const scalar mr = mag(r);

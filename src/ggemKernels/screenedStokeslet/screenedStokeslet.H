@@ -160,6 +160,9 @@ public:
         //- G_xi: the total (regularised) flow, at r
         symmTensor regularised(const vector& r) const;
 
+        //- G_xi(r).f, no cut-off (the free-space flow of a regularised force)
+        vector regularisedVelocity(const vector& r, const vector& f) const;
+
         //- The singular Stokeslet (r > 0)
         symmTensor stokeslet(const vector& r) const;
 };

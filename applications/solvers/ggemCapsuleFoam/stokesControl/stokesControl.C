@@ -20,6 +20,23 @@ namespace Foam
 }
 
 
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::IOobject Foam::stokesControl::prevIO(const regIOobject& field) const
+{
+    // Written with the fields, so that a restart extrapolates as the
+    // uninterrupted run does
+    return IOobject
+    (
+        field.name() + "_prevSolve",
+        field.time().timeName(),
+        field.db(),
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    );
+}
+
+
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
 bool Foam::stokesControl::read()
@@ -93,6 +110,18 @@ Foam::stokesControl::stokesControl
 {
     read();
 
+    // The previous solution written at the start time (restart)
+    if (extrapolate_)
+    {
+        IOobject io(prevIO(U_));
+        if (io.typeHeaderOk<volVectorField>(true))
+        {
+            Uprev_.reset(new volVectorField(io, U.mesh()));
+            pprev_.reset(new volScalarField(prevIO(p_), p_.mesh()));
+            nSolves_ = 2;
+        }
+    }
+
     Info<< nl << algorithmName_ << ": global Stokes solve of "
         << minIter_ << " to " << maxIter_
         << (consistent_ ? " SIMPLEC" : " SIMPLE")
@@ -133,8 +162,8 @@ void Foam::stokesControl::start()
         }
         else
         {
-            Uprev_.reset(new volVectorField("Uprev", U_));
-            pprev_.reset(new volScalarField("pprev", p_));
+            Uprev_.reset(new volVectorField(prevIO(U_), U_));
+            pprev_.reset(new volScalarField(prevIO(p_), p_));
         }
     }
     ++nSolves_;

@@ -131,6 +131,9 @@ class stokesControl
 
     // Private Member Functions
 
+        //- IOobject of the previous solution of a field
+        IOobject prevIO(const regIOobject& field) const;
+
         //- No copy construct
         stokesControl(const stokesControl&) = delete;
 
