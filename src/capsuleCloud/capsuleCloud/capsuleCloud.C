@@ -56,7 +56,11 @@ bool Foam::capsuleCloud::present(const fvMesh& mesh)
         IOobject::NO_WRITE,
         false
     );
-    return io.typeHeaderOk<IOdictionary>(true);
+    if (!io.typeHeaderOk<IOdictionary>(true))
+    {
+        return false;
+    }
+    return IOdictionary(io).getOrDefault<bool>("active", true);
 }
 
 

@@ -50,6 +50,7 @@ Description
 Usage
     constant/capsuleProperties:
     \verbatim
+    active              yes;    // no: the case has no capsules
     ggem
     {
         alpha           2;      // screening parameter [1/length]
@@ -309,7 +310,8 @@ public:
         //- The cloud registered on a mesh, or nullptr
         static const capsuleCloud* find(const objectRegistry& obr);
 
-        //- Whether a case has capsules (constant/capsuleProperties exists)
+        //- Whether a case has capsules (constant/capsuleProperties exists
+        //  and is active)
         static bool present(const fvMesh& mesh);
 
 

@@ -15,6 +15,26 @@ License
 #include "processorCyclicPolyPatch.H"
 #include "ListOps.H"
 
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    // Whether d is parallel or antiparallel to one of the unit vectors es
+    // (the two patches of a cyclic pair have opposite normals)
+    bool parallelTo(const Foam::UList<Foam::vector>& es, const Foam::vector& d)
+    {
+        for (const Foam::vector& e : es)
+        {
+            if (Foam::mag(e & d) > 1 - 1e-6)
+            {
+                return true;
+            }
+        }
+        return false;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::periodicLattice::periodicLattice(const polyMesh& mesh)
@@ -43,19 +63,8 @@ Foam::periodicLattice::periodicLattice(const polyMesh& mesh)
                     << exit(FatalError);
             }
         }
-        vector d = pp.faceNormals()[0];
-        // one sign per direction
-        if (d.x() < -SMALL || (mag(d.x()) <= SMALL && (d.y() < -SMALL
-            || (mag(d.y()) <= SMALL && d.z() < 0))))
-        {
-            d = -d;
-        }
-        bool found = false;
-        for (const vector& e : dirs)
-        {
-            found = found || mag(e - d) < 1e-6;
-        }
-        if (!found)
+        const vector d = pp.faceNormals()[0];
+        if (!parallelTo(dirs, d))
         {
             dirs.append(d);
         }
@@ -72,12 +81,7 @@ Foam::periodicLattice::periodicLattice(const polyMesh& mesh)
     {
         for (const vector& d : ds)
         {
-            bool found = false;
-            for (const vector& e : unique)
-            {
-                found = found || mag(e - d) < 1e-6;
-            }
-            if (!found)
+            if (!parallelTo(unique, d))
             {
                 unique.append(d);
             }
@@ -131,7 +135,12 @@ Foam::List<Foam::vector> Foam::periodicLattice::shifts
                 if (periods_.size() > 2) s += k*periods_[2];
 
                 const boundBox moved(sources.min() + s, sources.max() + s);
-                if (moved.overlaps(target))
+                bool duplicate = false;
+                for (const vector& e : out)
+                {
+                    duplicate = duplicate || mag(e - s) < 1e-9*(mag(s) + 1);
+                }
+                if (moved.overlaps(target) && !duplicate)
                 {
                     out.append(s);
                 }

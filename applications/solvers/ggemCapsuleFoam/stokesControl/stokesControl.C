@@ -22,18 +22,84 @@ namespace Foam
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::IOobject Foam::stokesControl::prevIO(const regIOobject& field) const
+Foam::IOobject Foam::stokesControl::prevIO
+(
+    const regIOobject& field,
+    const label k
+) const
 {
     // Written with the fields, so that a restart extrapolates as the
     // uninterrupted run does
     return IOobject
     (
-        field.name() + "_prevSolve",
+        field.name() + (k == 0 ? "_prevSolve" : "_prevSolve2"),
         field.time().timeName(),
         field.db(),
         IOobject::READ_IF_PRESENT,
         IOobject::AUTO_WRITE
     );
+}
+
+
+void Foam::stokesControl::extrapolate()
+{
+    const Time& runTime = U_.time();
+    const scalar dt = runTime.deltaTValue();
+
+    // Lagrange weights of the solutions at 0, -dt0, -dt0 - dt1 (relative to
+    // the current one) for the value at +dt
+    const label q = min(extrapolationOrder_, nValid_ - 1);
+    if (q > 0)
+    {
+        scalarList tau(q + 1, scalar(0));
+        for (label j = 1; j <= q; ++j)
+        {
+            tau[j] = tau[j - 1] - dtHist_[j - 1].value();
+        }
+        scalarList w(q + 1, scalar(1));
+        forAll(w, j)
+        {
+            forAll(tau, k)
+            {
+                if (k != j)
+                {
+                    w[j] *= (dt - tau[k])/(tau[j] - tau[k]);
+                }
+            }
+        }
+
+        const volVectorField U0(U_);
+        const volScalarField p0(p_);
+        U_ = w[0]*U0;
+        p_ = w[0]*p0;
+        for (label j = 1; j <= q; ++j)
+        {
+            U_ += w[j]*Uhist_[j - 1];
+            p_ += w[j]*phist_[j - 1];
+        }
+
+        // Shift the history: the current solution becomes the newest
+        for (label k = Uhist_.size() - 1; k > 0; --k)
+        {
+            Uhist_[k] = Uhist_[k - 1];
+            phist_[k] = phist_[k - 1];
+            dtHist_[k].value() = dtHist_[k - 1].value();
+        }
+        Uhist_[0] = U0;
+        phist_[0] = p0;
+    }
+    else if (nValid_ >= 1)
+    {
+        for (label k = Uhist_.size() - 1; k > 0; --k)
+        {
+            Uhist_[k] = Uhist_[k - 1];
+            phist_[k] = phist_[k - 1];
+            dtHist_[k].value() = dtHist_[k - 1].value();
+        }
+        Uhist_[0] = U_;
+        phist_[0] = p_;
+    }
+    dtHist_[0].value() = dt;
 }
 
 
@@ -46,7 +112,14 @@ bool Foam::stokesControl::read()
     const dictionary solutionDict(this->dict());
 
     tolerance_ = solutionDict.get<scalar>("tolerance");
-    extrapolate_ = solutionDict.getOrDefault<bool>("extrapolate", false);
+    extrapolationOrder_ =
+        solutionDict.getOrDefault<label>("extrapolationOrder", 0);
+    if (extrapolationOrder_ < 0 || extrapolationOrder_ > 2)
+    {
+        FatalIOErrorInFunction(mesh_.solutionDict())
+            << "SIMPLE: extrapolationOrder must be 0, 1 or 2, got "
+            << extrapolationOrder_ << exit(FatalIOError);
+    }
     minIter_ = solutionDict.getOrDefault<label>("minIter", 1);
     maxIter_ = solutionDict.getOrDefault<label>("maxIter", 1000);
 
@@ -91,10 +164,11 @@ Foam::stokesControl::stokesControl
     solutionControl(const_cast<fvMesh&>(U.mesh()), dictName),
     U_(U),
     p_(p),
-    extrapolate_(false),
-    Uprev_(),
-    pprev_(),
-    nSolves_(0),
+    extrapolationOrder_(0),
+    Uhist_(),
+    phist_(),
+    dtHist_(),
+    nValid_(0),
     U0_(U.primitiveField()),
     tolerance_(1e-8),
     change_(GREAT),
@@ -110,15 +184,55 @@ Foam::stokesControl::stokesControl
 {
     read();
 
-    // The previous solution written at the start time (restart)
-    if (extrapolate_)
+    // The history of solutions, read back at a restart
+    if (extrapolationOrder_ > 0)
     {
-        IOobject io(prevIO(U_));
-        if (io.typeHeaderOk<volVectorField>(true))
+        const label n = extrapolationOrder_;
+        Uhist_.setSize(n);
+        phist_.setSize(n);
+        dtHist_.setSize(n);
+        bool complete = true;
+        for (label k = 0; k < n; ++k)
         {
-            Uprev_.reset(new volVectorField(io, U.mesh()));
-            pprev_.reset(new volScalarField(prevIO(p_), p_.mesh()));
-            nSolves_ = 2;
+            IOobject Uio(prevIO(U_, k));
+            const bool found = complete && Uio.typeHeaderOk<volVectorField>(true);
+            complete = found;
+            Uhist_.set
+            (
+                k,
+                found
+              ? new volVectorField(Uio, U.mesh())
+              : new volVectorField(Uio, U_)
+            );
+            phist_.set
+            (
+                k,
+                found
+              ? new volScalarField(prevIO(p_, k), p_.mesh())
+              : new volScalarField(prevIO(p_, k), p_)
+            );
+            dtHist_.set
+            (
+                k,
+                new uniformDimensionedScalarField
+                (
+                    IOobject
+                    (
+                        k == 0 ? "prevSolveDeltaT" : "prevSolveDeltaT2",
+                        U.time().timeName(),
+                        "uniform",
+                        U.db(),
+                        found ? IOobject::MUST_READ : IOobject::NO_READ,
+                        IOobject::AUTO_WRITE
+                    ),
+                    dimensionedScalar("deltaT", dimTime, U.time().deltaTValue())
+                )
+            );
+            if (found)
+            {
+                // The current U and this history entry are solutions
+                nValid_ = k + 2;
+            }
         }
     }
 
@@ -127,7 +241,7 @@ Foam::stokesControl::stokesControl
         << (consistent_ ? " SIMPLEC" : " SIMPLE")
         << " iterations," << nl
         << "    until max|U - U_previous| < " << tolerance_ << " max|U|"
-        << (extrapolate_ ? ", from the extrapolation of the last two" : "")
+        << (extrapolationOrder_ > 0 ? ", from the extrapolation in time" : "")
         << nl << endl;
 }
 
@@ -138,35 +252,10 @@ void Foam::stokesControl::start()
 {
     read();
 
-    if (extrapolate_)
+    if (extrapolationOrder_ > 0)
     {
-        // U is the solution of the last solve, Uprev that of the one before
-        // (the first solve starts from the initial fields, which are no
-        // solution: extrapolate from the third solve on)
-        const Time& runTime = U_.time();
-        if (Uprev_.valid() && nSolves_ >= 2)
-        {
-            // U + (dt/dt0)(U - U_prev): second-order initial guess
-            const scalar r = runTime.deltaTValue()/runTime.deltaT0Value();
-            const volVectorField U0(U_);
-            const volScalarField p0(p_);
-            U_ += r*(U0 - Uprev_());
-            p_ += r*(p0 - pprev_());
-            Uprev_() = U0;
-            pprev_() = p0;
-        }
-        else if (Uprev_.valid())
-        {
-            Uprev_() = U_;
-            pprev_() = p_;
-        }
-        else
-        {
-            Uprev_.reset(new volVectorField(prevIO(U_), U_));
-            pprev_.reset(new volScalarField(prevIO(p_), p_));
-        }
+        extrapolate();
     }
-    ++nSolves_;
 
     iter_ = 0;
     current_.clear();
@@ -186,6 +275,7 @@ bool Foam::stokesControl::loop()
         if ((converged_ && iter_ >= minIter_) || iter_ >= maxIter_)
         {
             lastSolveTime_ = startTime_.elapsed();
+            nValid_ = min(nValid_ + 1, extrapolationOrder_ + 1);
 
             Info<< algorithmName_ << ": " << iter_ << " iterations, dU/U "
                 << change_ << ", initial residuals";

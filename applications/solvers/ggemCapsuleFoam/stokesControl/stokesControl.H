@@ -23,10 +23,12 @@ Description
 
     at least minIter and at most maxIter iterations.  Each solve starts
     from the previous solution (warm start), so that a small change of the
-    forcing costs a few iterations; with 'extrapolate' it starts from the
-    linear extrapolation in time of the last two solutions,
-    U + (dt/dt0)(U - U_previous), whose error is second order in the time
-    step instead of first.
+    forcing costs a few iterations; with extrapolationOrder q > 0 it starts
+    from the polynomial extrapolation in time of the last q + 1 solutions
+    (Lagrange, any time steps), whose error is of order q + 1 in the time
+    step instead of first.  The history is written with the fields
+    (U_prevSolve, U_prevSolve2, uniform/prevSolveDeltaT) so that a restart
+    starts its solves from the same guesses as the uninterrupted run.
 
     The criterion is on the velocity itself because OpenFOAM's normalised
     residuals are meaningless for a field that is zero up to round-off (the
@@ -42,7 +44,7 @@ Description
         minIter                     1;
         maxIter                     1000;
         tolerance                   1e-8;  // epsilon above
-        extrapolate                 yes;   // default no
+        extrapolationOrder          2;     // 0 (default), 1 or 2
         pRefCell    0;      // closed domains only
         pRefValue   0;
     }
@@ -61,6 +63,8 @@ SourceFiles
 #include "HashTable.H"
 #include "volFields.H"
 #include "autoPtr.H"
+#include "PtrList.H"
+#include "uniformDimensionedFields.H"
 #include "clockValue.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -84,15 +88,19 @@ class stokesControl
         //- The pressure
         volScalarField& p_;
 
-        //- Start from the extrapolation of the last two solutions
-        bool extrapolate_;
+        //- Degree of the extrapolation of the initial guess (0: none)
+        label extrapolationOrder_;
 
-        //- The solutions of the last solve (for the extrapolation)
-        autoPtr<volVectorField> Uprev_;
-        autoPtr<volScalarField> pprev_;
+        //- The solutions before the current one, newest first
+        PtrList<volVectorField> Uhist_;
+        PtrList<volScalarField> phist_;
 
-        //- Number of solves started
-        label nSolves_;
+        //- Time intervals: [0] from Uhist_[0] to U, [1] from Uhist_[1] to
+        //  Uhist_[0]
+        PtrList<uniformDimensionedScalarField> dtHist_;
+
+        //- Number of solutions available (U and the valid history)
+        label nValid_;
 
         //- Velocity at the start of the current iteration
         vectorField U0_;
@@ -131,8 +139,11 @@ class stokesControl
 
     // Private Member Functions
 
-        //- IOobject of the previous solution of a field
-        IOobject prevIO(const regIOobject& field) const;
+        //- IOobject of the k-th previous solution of a field (k = 0, 1)
+        IOobject prevIO(const regIOobject& field, const label k) const;
+
+        //- Extrapolate U and p to the new time; shift the history
+        void extrapolate();
 
         //- No copy construct
         stokesControl(const stokesControl&) = delete;

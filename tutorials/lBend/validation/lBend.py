@@ -1,0 +1,174 @@
+"""The capsule through the L-bend: area change against time, the shapes at
+the paper's positions A-F, and the largest stresses in SI units.
+
+Usage: lBend.py CASE ...     (one case per Ca)
+
+Writes lBend.csv (per case: the largest area change and where it happens,
+the area change upstream and far downstream, the largest force density in
+Pa and tension in N/m, the assumptions of the SI conversion),
+lBend_area.png (A/A0 - 1 against t Ubar/a) and lBend_shapes.png (the
+membrane at A-F in the plane of the bend, coloured by |force density|).
+
+Positions (centroid): A upstream x = -8a, B entering the bend x = -1a,
+C the corner (closest to (1.5a, 1.5a)), D leaving it y = 4.5a, E y = 8a,
+F y = 14a (or the last write).
+"""
+
+import csv
+import json
+import os
+import re
+import sys
+
+import numpy as np
+
+from ggemtools import foam
+
+
+def params(case):
+    p = os.path.join(case, "system", "parameters")
+    keys = ["a", "W", "Lu", "Ld", "S", "Ubar", "nu", "Ca", "CB",
+            "radiusSI", "viscositySI", "EsSI", "x0"]
+    v = foam.read_dict_values(p, keys)
+    over = os.path.join(case, "system", "parameters.override")
+    if os.path.exists(over):
+        for k, x in re.findall(r"(\w+)\s+([-0-9.eE+]+)\s*;", open(over).read()):
+            v[k] = float(x)
+    return v
+
+
+def series(case):
+    path = os.path.join(case, "postProcessing", "capsules", "0", "capsule0.dat")
+    with open(path) as f:
+        header = [l for l in f if l.startswith("# Time")][0].split()[1:]
+    d = np.loadtxt(path, comments="#")
+    return {h: d[:, i] for i, h in enumerate(header)}
+
+
+def read_vtp(path):
+    txt = open(path).read()
+    def array(key):
+        i = txt.index(key)
+        i = txt.rfind("<DataArray", 0, i) if txt.rfind("<DataArray", 0, i) > txt.rfind(">", 0, i) - 1 \
+            and "<DataArray" in txt[txt.rfind("<", 0, i):i] else txt.index("<DataArray", i)
+        b = txt.index(">", i) + 1
+        return np.array(txt[b:txt.index("</DataArray>", b)].split(), dtype=float)
+    pts = array("<Points>").reshape(-1, 3)
+    F = array('Name="forceDensity"').reshape(-1, 3)
+    return pts, np.linalg.norm(F, axis=1)
+
+
+def positions(s):
+    x, y = s["cx"], s["cy"]
+    t = s["Time"]
+    out = {}
+    def first(cond):
+        i = np.argmax(cond)
+        return t[i] if cond.any() else None
+    out["A"] = first(x >= -8)
+    out["B"] = first(x >= -1)
+    out["C"] = t[np.argmin((x - 1.5)**2 + (y - 1.5)**2)]
+    out["D"] = first(y >= 4.5)
+    out["E"] = first(y >= 8)
+    out["F"] = first(y >= 14) or t[-1]
+    return out
+
+
+def vtk_files(case):
+    js = json.load(open(os.path.join(case, "VTK", "capsule0.vtp.series")))
+    return [(f["time"], os.path.join(case, "VTK", f["name"])) for f in js["files"]]
+
+
+def main(cases):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = []
+    fig, ax = plt.subplots(figsize=(7, 4))
+    shapesFig, sax = plt.subplots(figsize=(6, 6))
+    p0 = params(cases[0])
+    W, Lu, Ld = p0["W"], p0["Lu"], p0["Ld"]
+    # channel outline
+    sax.plot([-Lu, W, W], [0, 0, W + Ld], "k-", lw=1)
+    sax.plot([-Lu, 0, 0], [W, W, W + Ld], "k-", lw=1)
+
+    for k, case in enumerate(cases):
+        p = params(case)
+        s = series(case)
+        t, dA = s["Time"], s["areaRatio"] - 1
+        ax.plot(t, 100 * dA, label="Ca = %g" % p["Ca"])
+
+        imax = int(np.argmax(dA))
+        pos = positions(s)
+        band = (s["cx"] >= -10) & (s["cx"] <= -6)
+        upstream = dA[band] if band.any() else dA[:1]
+        downstream = dA[s["cy"] >= 10] if (s["cy"] >= 10).any() else dA[-1:]
+        row = {
+            "Ca": p["Ca"], "CB": p["CB"],
+            "maxAreaChange": dA[imax], "tAtMax": t[imax],
+            "xAtMax": s["cx"][imax], "yAtMax": s["cy"][imax],
+            "areaChangeUpstream": float(np.mean(upstream)),
+            "areaChangeDownstreamEnd": float(downstream[-1]),
+            "minAreaChangeDownstream": float(downstream.min()),
+            "tEnd": t[-1], "yEnd": s["cy"][-1],
+            "volumeDrift": s["volumeRatio"][-1] - 1,
+            "maxForceDensity": float(s["maxForce"].max()),
+            "maxTension": float(s["maxTension"].max()),
+        }
+        for key in ("A", "B", "C", "D", "E", "F"):
+            row["t" + key] = pos[key] if pos[key] is not None else float("nan")
+        if "maxForcePa" in s:
+            row["maxForcePa"] = float(s["maxForcePa"].max())
+            row["maxTensionNperM"] = float(s["maxTensionSI"].max())
+            # SI of the run: Es_SI = EsSI*0.15/Ca (fixed flow rate)
+            EsSI = p["EsSI"] * 0.15 / p["Ca"]
+            Ubar = p["Ca"] * EsSI / p["viscositySI"]
+            area = p["W"] * p["S"] * p["radiusSI"]**2
+            row["radiusSI_m"] = p["radiusSI"]
+            row["viscositySI_Pas"] = p["viscositySI"]
+            row["EsSI_Npm"] = EsSI
+            row["UbarSI_mps"] = Ubar
+            row["flowRateSI_uLph"] = Ubar * area * 1e9 * 3600
+        rows.append(row)
+
+        if k == 0:
+            files = vtk_files(case)
+            times = np.array([f[0] for f in files])
+            for key in ("A", "B", "C", "D", "E", "F"):
+                if pos[key] is None:
+                    continue
+                j = int(np.argmin(np.abs(times - pos[key])))
+                pts, F = read_vtp(files[j][1])
+                order = np.argsort(pts[:, 2])
+                sc = sax.scatter(pts[order, 0], pts[order, 1], c=F[order], s=1.5,
+                                 cmap="viridis", vmin=0, vmax=row["maxForceDensity"])
+                c = pts.mean(axis=0)
+                sax.annotate(key, (c[0], c[1]), xytext=(c[0] - 1.8, c[1] + 1.8), fontsize=9)
+            shapesFig.colorbar(sc, ax=sax, label="|force density| (Es/a)")
+
+    ax.set_xlabel("t Ubar / a")
+    ax.set_ylabel("area change A/A0 - 1 (%)")
+    ax.legend()
+    ax.grid(True, lw=0.3)
+    fig.tight_layout()
+    fig.savefig("lBend_area.png", dpi=130)
+
+    sax.set_aspect("equal")
+    sax.set_xlim(-10, W + 2)
+    sax.set_ylim(-2, 18)
+    sax.set_title("L-bend, Ca = %g: the capsule at A-F" % params(cases[0])["Ca"], fontsize=9)
+    shapesFig.tight_layout()
+    shapesFig.savefig("lBend_shapes.png", dpi=130)
+
+    keys = list(rows[0].keys())
+    with open("lBend.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("%.6g" % v if isinstance(v, float) else v) for k, v in r.items()})
+    print(open("lBend.csv").read())
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
