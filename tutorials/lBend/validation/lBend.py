@@ -144,7 +144,9 @@ def main(cases):
                 sc = sax.scatter(pts[order, 0], pts[order, 1], c=F[order], s=1.5,
                                  cmap="viridis", vmin=0, vmax=row["maxForceDensity"])
                 c = pts.mean(axis=0)
-                sax.annotate(key, (c[0], c[1]), xytext=(c[0] - 1.8, c[1] + 1.8), fontsize=9)
+                # label beside the shape: above it upstream, left of it after
+                xy = (c[0] - 0.3, c[1] + 1.3) if c[0] < 0 else (c[0] - 2.3, c[1])
+                sax.annotate(key, xy, fontsize=10, fontweight="bold")
             shapesFig.colorbar(sc, ax=sax, label="|force density| (Es/a)")
 
     ax.set_xlabel("t Ubar / a")

@@ -120,8 +120,19 @@ bool Foam::stokesControl::read()
             << "SIMPLE: extrapolationOrder must be 0, 1 or 2, got "
             << extrapolationOrder_ << exit(FatalIOError);
     }
+    andersonDepth_ = solutionDict.getOrDefault<label>("andersonDepth", 0);
+    if (andersonDepth_ < 0 || andersonDepth_ > 10)
+    {
+        FatalIOErrorInFunction(mesh_.solutionDict())
+            << "SIMPLE: andersonDepth must be in [0, 10], got "
+            << andersonDepth_ << exit(FatalIOError);
+    }
     minIter_ = solutionDict.getOrDefault<label>("minIter", 1);
     maxIter_ = solutionDict.getOrDefault<label>("maxIter", 1000);
+    initialMaxIter_ =
+        solutionDict.getOrDefault<label>("initialMaxIter", max(maxIter_, 1000));
+    initialTolerance_ =
+        min(tolerance_, solutionDict.getOrDefault<scalar>("initialTolerance", 1e-6));
 
     if (tolerance_ <= 0 || tolerance_ >= 1)
     {
@@ -130,7 +141,7 @@ bool Foam::stokesControl::read()
             << "must be in (0, 1), got " << tolerance_ << exit(FatalIOError);
     }
 
-    if (minIter_ < 1 || maxIter_ < minIter_)
+    if (minIter_ < 1 || maxIter_ < minIter_ || initialMaxIter_ < minIter_)
     {
         FatalIOErrorInFunction(mesh_.solutionDict())
             << "SIMPLE: need 1 <= minIter <= maxIter, got minIter "
@@ -148,7 +159,7 @@ bool Foam::stokesControl::criteriaSatisfied()
 
     change_ = dU/max(scale, VSMALL);
 
-    return change_ < tolerance_;
+    return change_ < (initialSolve() ? initialTolerance_ : tolerance_);
 }
 
 
@@ -170,10 +181,17 @@ Foam::stokesControl::stokesControl
     dtHist_(),
     nValid_(0),
     U0_(U.primitiveField()),
+    p0_(p.primitiveField()),
+    andersonDepth_(0),
+    anderson_(),
     tolerance_(1e-8),
     change_(GREAT),
     minIter_(1),
     maxIter_(1000),
+    initialMaxIter_(1000),
+    initialTolerance_(1e-6),
+    nSolves_(0),
+    restarted_(false),
     iter_(0),
     totalIter_(0),
     current_(),
@@ -184,7 +202,8 @@ Foam::stokesControl::stokesControl
 {
     read();
 
-    // The history of solutions, read back at a restart
+    // The history of solutions, read back at a restart (then the first
+    // solve continues the interrupted run's sequence)
     if (extrapolationOrder_ > 0)
     {
         const label n = extrapolationOrder_;
@@ -232,6 +251,7 @@ Foam::stokesControl::stokesControl
             {
                 // The current U and this history entry are solutions
                 nValid_ = k + 2;
+                restarted_ = true;
             }
         }
     }
@@ -272,10 +292,18 @@ bool Foam::stokesControl::loop()
     {
         converged_ = criteriaSatisfied();
 
-        if ((converged_ && iter_ >= minIter_) || iter_ >= maxIter_)
+        if (debug)
+        {
+            Info<< algorithmName_ << ": iteration " << iter_
+                << ", dU/U " << change_ << endl;
+        }
+
+        const label maxIter = (initialSolve() ? initialMaxIter_ : maxIter_);
+        if ((converged_ && iter_ >= minIter_) || iter_ >= maxIter)
         {
             lastSolveTime_ = startTime_.elapsed();
             nValid_ = min(nValid_ + 1, extrapolationOrder_ + 1);
+            ++nSolves_;
 
             Info<< algorithmName_ << ": " << iter_ << " iterations, dU/U "
                 << change_ << ", initial residuals";
@@ -290,9 +318,23 @@ bool Foam::stokesControl::loop()
 
             return false;
         }
+
+        if (andersonDepth_ > 0)
+        {
+            if (!anderson_.valid())
+            {
+                anderson_.reset(new andersonAcceleration(andersonDepth_, U_.mesh()));
+            }
+            anderson_->update(U0_, p0_, U_, p_);
+        }
+    }
+    else if (anderson_.valid())
+    {
+        anderson_->reset();
     }
 
     U0_ = U_.primitiveField();
+    p0_ = p_.primitiveField();
     current_.clear();
     ++iter_;
     ++totalIter_;

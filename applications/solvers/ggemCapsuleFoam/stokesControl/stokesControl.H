@@ -21,7 +21,10 @@ Description
       < \epsilon \max_{cells} |\vec{U}^k|,
     \f]
 
-    at least minIter and at most maxIter iterations.  Each solve starts
+    at least minIter and at most maxIter iterations; the first solve of a
+    run (from the initial fields, or the restart's) to the tighter of
+    tolerance and initialTolerance, in at most initialMaxIter.  Each solve
+    starts
     from the previous solution (warm start), so that a small change of the
     forcing costs a few iterations; with extrapolationOrder q > 0 it starts
     from the polynomial extrapolation in time of the last q + 1 solutions
@@ -29,6 +32,10 @@ Description
     step instead of first.  The history is written with the fields
     (U_prevSolve, U_prevSolve2, uniform/prevSolveDeltaT) so that a restart
     starts its solves from the same guesses as the uninterrupted run.
+
+    With andersonDepth m > 0 the iterations are accelerated by Anderson
+    mixing of the last m iterates (andersonAcceleration), equivalent to
+    GMRES for this linear problem.
 
     The criterion is on the velocity itself because OpenFOAM's normalised
     residuals are meaningless for a field that is zero up to round-off (the
@@ -43,8 +50,11 @@ Description
         nNonOrthogonalCorrectors    0;
         minIter                     1;
         maxIter                     1000;
+        initialMaxIter              1000;  // the first solve of a run
+        initialTolerance            1e-6;  // of the first solve (default)
         tolerance                   1e-8;  // epsilon above
         extrapolationOrder          2;     // 0 (default), 1 or 2
+        andersonDepth               5;     // 0 (default): plain SIMPLEC
         pRefCell    0;      // closed domains only
         pRefValue   0;
     }
@@ -66,6 +76,7 @@ SourceFiles
 #include "PtrList.H"
 #include "uniformDimensionedFields.H"
 #include "clockValue.H"
+#include "andersonAcceleration.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -102,8 +113,13 @@ class stokesControl
         //- Number of solutions available (U and the valid history)
         label nValid_;
 
-        //- Velocity at the start of the current iteration
+        //- Velocity and pressure at the start of the current iteration
         vectorField U0_;
+        scalarField p0_;
+
+        //- Anderson acceleration of the iterations (depth 0: none)
+        label andersonDepth_;
+        autoPtr<andersonAcceleration> anderson_;
 
         //- Convergence tolerance on the relative velocity change
         scalar tolerance_;
@@ -116,6 +132,16 @@ class stokesControl
 
         //- Most iterations per solve
         label maxIter_;
+
+        //- Most iterations and the tolerance of the first solve of the run
+        label initialMaxIter_;
+        scalar initialTolerance_;
+
+        //- Solves done in this run
+        label nSolves_;
+
+        //- The run continues from a written solution history
+        bool restarted_;
 
         //- Iterations done in the current solve
         label iter_;
@@ -144,6 +170,12 @@ class stokesControl
 
         //- Extrapolate U and p to the new time; shift the history
         void extrapolate();
+
+        //- The first solve of a run that starts from initial fields
+        bool initialSolve() const
+        {
+            return nSolves_ == 0 && !restarted_;
+        }
 
         //- No copy construct
         stokesControl(const stokesControl&) = delete;
