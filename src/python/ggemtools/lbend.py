@@ -1,7 +1,7 @@
 """The capsule through the L-bend: area change against time, the shapes at
 the paper's positions A-F, and the largest stresses in SI units.
 
-Usage: lBend.py CASE ...     (one case per Ca)
+Usage: python3 -m ggemtools.lbend CASE ...     (one case per run)
 
 Writes lBend.csv (per case: the largest area change and where it happens,
 the area change upstream and far downstream, the largest force density in
@@ -34,7 +34,23 @@ def params(case):
     if os.path.exists(over):
         for k, x in re.findall(r"(\w+)\s+([-0-9.eE+]+)\s*;", open(over).read()):
             v[k] = float(x)
+    # the membrane law (a word)
+    words = {}
+    for name in (p, over):
+        if os.path.exists(name):
+            for k, x in re.findall(r"\b(law)\s+(\w+)\s*;", open(name).read()):
+                words[k] = x
+    v["law"] = words.get("law", "neoHookean")
+    if "C" not in v:
+        v["C"] = foam.read_dict_values(p, ["C"])["C"]
     return v
+
+
+def label(p):
+    """Legend of a run: its law, Ca, and C for Skalak."""
+    if p["law"] == "Skalak":
+        return "Skalak C = %g, Ca = %g" % (p["C"], p["Ca"])
+    return "neo-Hookean, Ca = %g" % p["Ca"]
 
 
 def series(case):
@@ -97,7 +113,7 @@ def main(cases):
         p = params(case)
         s = series(case)
         t, dA = s["Time"], s["areaRatio"] - 1
-        ax.plot(t, 100 * dA, label="Ca = %g" % p["Ca"])
+        ax.plot(t, 100 * dA, label=label(p))
 
         imax = int(np.argmax(dA))
         pos = positions(s)
@@ -105,6 +121,7 @@ def main(cases):
         upstream = dA[band] if band.any() else dA[:1]
         downstream = dA[s["cy"] >= 10] if (s["cy"] >= 10).any() else dA[-1:]
         row = {
+            "case": case, "law": p["law"], "C": p["C"] if p["law"] == "Skalak" else float("nan"),
             "Ca": p["Ca"], "CB": p["CB"],
             "maxAreaChange": dA[imax], "tAtMax": t[imax],
             "xAtMax": s["cx"][imax], "yAtMax": s["cy"][imax],
@@ -159,7 +176,7 @@ def main(cases):
     sax.set_aspect("equal")
     sax.set_xlim(-10, W + 2)
     sax.set_ylim(-2, 18)
-    sax.set_title("L-bend, Ca = %g: the capsule at A-F" % params(cases[0])["Ca"], fontsize=9)
+    sax.set_title("L-bend, %s: the capsule at A-F" % label(params(cases[0])), fontsize=9)
     shapesFig.tight_layout()
     shapesFig.savefig("lBend_shapes.png", dpi=130)
 
