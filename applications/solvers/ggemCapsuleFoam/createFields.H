@@ -66,4 +66,16 @@ if (capsuleCloud::present(mesh))
     capsules.reset(new capsuleCloud(U, nu));
 }
 
+// The solution of the last time step, written if the next goes unstable
+volVectorField Ulast
+(
+    IOobject("Ulast", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    U
+);
+volScalarField plast
+(
+    IOobject("plast", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    p
+);
+
 #include "createFvOptions.H"

@@ -84,6 +84,13 @@ int main(int argc, char *argv[])
     {
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        // The last good global solution, for a graceful stop
+        if (capsules && capsules->moving())
+        {
+            Ulast = U;
+            plast = p;
+        }
+
         // 2. The global Stokes problem (none for unbounded flow)
         if (!capsules || !capsules->freeSpace())
         {
@@ -97,6 +104,12 @@ int main(int argc, char *argv[])
 
             // 4. Force density of the membranes
             capsules->computeForces();
+
+            const string problem(capsules->instability());
+            if (!problem.empty())
+            {
+                #include "stopUnstable.H"
+            }
 
             // 5. Global forcing and boundary corrections
             capsules->updateGlobalForcing();

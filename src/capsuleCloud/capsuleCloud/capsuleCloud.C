@@ -185,6 +185,14 @@ void Foam::capsuleCloud::readSettings()
                 << exit(FatalIOError);
         }
     }
+    maxDilation_ = dict_.getOrDefault<scalar>("maxDilation", 5);
+    if (maxDilation_ <= 1)
+    {
+        FatalIOErrorInFunction(dict_)
+            << "maxDilation must be > 1, got " << maxDilation_
+            << exit(FatalIOError);
+    }
+
     const word vc(dict_.getOrDefault<word>("volumeCorrection", "flux"));
     if (vc == "none")
     {
@@ -418,6 +426,7 @@ Foam::capsuleCloud::capsuleCloud
     tensionSI_(1),
     freeSpace_(false),
     backgroundGradient_(Zero),
+    maxDilation_(5),
     volumeCorrection_(volumeCorrectionType::flux),
     capsules_(),
     fixedPoints_(),
@@ -455,6 +464,9 @@ Foam::capsuleCloud::capsuleCloud
         Info<< "Capsules: continuing from the state at time "
             << mesh_.time().timeName() << endl;
     }
+
+    // Refuse a set-up that cannot run, before anything is written
+    checkSetup();
 
     openOutput();
 
@@ -725,6 +737,9 @@ void Foam::capsuleCloud::move(const volVectorField& U)
     forAll(capsules_, ci)
     {
         capsule& c = capsules_[ci];
+        c.lastGood = c.membrane->coefficients();
+        c.lastGoodVelocity0 = c.velocity0;
+        c.lastGoodHasVelocity0 = c.hasVelocity0;
         pointField x(c.membrane->points());
 
         if (scheme_ == timeSchemeType::AB2 && c.hasVelocity0)

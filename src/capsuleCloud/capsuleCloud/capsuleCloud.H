@@ -76,6 +76,7 @@ Usage
         backgroundGradient  (0 1 0 0 0 0 0 0 0);  // u = L.x: shear u_x = y
     }
     volumeCorrection    flux;   // none | flux | volume (docs/coupling.md)
+    maxDilation         5;      // unstable beyond this local area ratio
     pointForces                 // optional fixed regularised point forces
     {
         f0 { position (0 1.5 0); force (1 0 0); }
@@ -98,6 +99,7 @@ Usage
 SourceFiles
     capsuleCloud.C
     capsuleCloudIO.C
+    capsuleCloudChecks.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -149,6 +151,9 @@ public:
         scalar targetVolume = 0;        //!< volume kept by the correction
         scalar volumeCorrected = 0;     //!< sum of the corrections / V0
         scalar volumeFlux = 0;          //!< flux removed in the last step / V0
+        std::vector<double> lastGood;   //!< coefficients before the step
+        vectorField lastGoodVelocity0;
+        bool lastGoodHasVelocity0 = false;
         autoPtr<OFstream> series;       //!< time series (master only)
         autoPtr<membraneVTKWriter> vtk; //!< VTK series (master only)
     };
@@ -207,6 +212,9 @@ private:
 
         //- Write U + u_l at write times
         bool writeTotalVelocity_;
+
+        //- Bound of the local area ratio beyond which a membrane is unstable
+        scalar maxDilation_;
 
         //- Volume conservation of the membranes
         enum class volumeCorrectionType
@@ -283,6 +291,12 @@ private:
 
         //- Sum of G_l(x - x_i).f_i over the sources near x
         vector localVelocityAt(const point& x) const;
+
+        //- Indices of the points that no processor's cells hold
+        labelList pointsOutside(const UList<point>& x) const;
+
+        //- Fatal errors for a set-up that cannot run (before any output)
+        void checkSetup() const;
 
 
 public:
@@ -371,6 +385,19 @@ public:
             //- Steps 1 and 3: membrane velocity u_l + u_g and the move of
             //  the membrane points by the time step
             void move(const volVectorField& U);
+
+
+        // Stability
+
+            //- What makes the current state unstable (empty if nothing):
+            //  non-finite values, a local area ratio beyond maxDilation,
+            //  a folded membrane, a volume off by a factor 2, membrane
+            //  points outside the mesh
+            string instability() const;
+
+            //- Return to the state before the last move (then the solver
+            //  writes it as the last good state)
+            void restoreLastGood();
 
 
         // Velocities at arbitrary points

@@ -23,6 +23,18 @@ bool Foam::capsuleCloud::readState()
     const fileName stateFile(mesh_.time().timePath()/"uniform"/"capsules");
     if (!isFile(stateFile))
     {
+        // A run starting later than t = 0 continues an earlier one: without
+        // the state it would silently restart the capsules from their
+        // initial shapes
+        if (mesh_.time().value() > 0 && moving())
+        {
+            FatalErrorInFunction
+                << "no capsule state " << stateFile << " at the start time "
+                << mesh_.time().timeName() << " (a run killed while writing "
+                << "this time?): start from an earlier write time (startFrom "
+                << "startTime; startTime <time>;), or from t = 0"
+                << exit(FatalError);
+        }
         return false;
     }
 

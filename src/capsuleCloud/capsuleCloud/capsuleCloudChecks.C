@@ -1,0 +1,309 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Description
+    Checks of the set-up before the first time step, and of the state after
+    every step (the graceful stop of an unstable run).
+
+\*---------------------------------------------------------------------------*/
+
+#include "capsuleCloud.H"
+#include "Time.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    // Generalised winding number of the closed surface g at x: 1 inside,
+    // 0 outside (the solid angle over 4 pi, by the spectral quadrature)
+    Foam::scalar winding
+    (
+        const Foam::surfaceGeometry& g,
+        const Foam::point& x
+    )
+    {
+        Foam::scalar w = 0;
+        for (Foam::label p = 0; p < g.size(); ++p)
+        {
+            const Foam::vector r = g[p].x - x;
+            const Foam::scalar mr = Foam::mag(r);
+            w += g[p].w*(r & g[p].n)/(mr*mr*mr);
+        }
+        return w/(4*Foam::constant::mathematical::pi);
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::labelList Foam::capsuleCloud::pointsOutside(const UList<point>& x) const
+{
+    // Points found in no processor's cells
+    labelList found(x.size(), 0);
+    forAll(x, p)
+    {
+        if (mesh_.findCell(x[p]) >= 0)
+        {
+            found[p] = 1;
+        }
+    }
+    Pstream::listCombineGather(found, plusEqOp<label>());
+    Pstream::listCombineScatter(found);
+
+    DynamicList<label> outside;
+    forAll(found, p)
+    {
+        if (!found[p])
+        {
+            outside.append(p);
+        }
+    }
+    return labelList(std::move(outside));
+}
+
+
+void Foam::capsuleCloud::checkSetup() const
+{
+    const fileName dictFile(dict_.objectPath());
+    const dictionary& ggem = dict_.subDict("ggem");
+    const boundBox& domain = lattice_.domain();
+
+    // The cut-off must fit in the domain (else alpha is too small)
+    const scalar minExtent = cmptMin(domain.span());
+    if (!freeSpace_ && kernel_->cutoff() >= minExtent)
+    {
+        FatalIOErrorInFunction(ggem)
+            << "ggem/alpha = " << kernel_->alpha() << " is too small: the "
+            << "cut-off radius " << kernel_->cutoff() << " (cutoff/alpha) "
+            << "spans the domain (smallest extent " << minExtent << "). "
+            << "Allowed: alpha > cutoff/" << minExtent << " = "
+            << ggem.getOrDefault<scalar>("cutoff", 4)/minExtent
+            << exit(FatalIOError);
+    }
+
+    // The mesh must resolve g: alpha h <= 1 (the global part's error is
+    // about 0.13 (alpha h)^2: 3% at alpha h = 0.5, docs/coupling.md)
+    if (!freeSpace_)
+    {
+        const scalar h = gMax(cbrt(mesh_.V().field()));
+        const scalar ah = kernel_->alpha()*h;
+        if (ah > 1)
+        {
+            FatalIOErrorInFunction(ggem)
+                << "ggem/alpha = " << kernel_->alpha() << " is too large for "
+                << "the mesh: alpha h = " << ah << " with the largest cell "
+                << "size h = " << h << ". Allowed: alpha <= 1/h = " << 1/h
+                << " (recommended alpha h <= 0.5, alpha <= " << 0.5/h << ")"
+                << exit(FatalIOError);
+        }
+        if (ah > 0.6)
+        {
+            WarningInFunction
+                << "ggem/alpha h = " << ah << " > 0.6 in " << dictFile
+                << ": the global part's error is about 0.13 (alpha h)^2; "
+                << "recommended alpha <= " << 0.5/h << endl;
+        }
+    }
+
+    if (freeSpace_)
+    {
+        return;
+    }
+
+    // Every capsule inside the mesh, clear of the walls
+    for (const capsule& c : capsules_)
+    {
+        const pointField x(c.membrane->points());
+        const point centre = c.membrane->geometry().centroid();
+        if (pointsOutside(List<point>(1, centre)).size())
+        {
+            FatalIOErrorInFunction(dict_)
+                << "capsule " << c.name << ": the centre " << centre
+                << " is outside the mesh (bounds " << domain << ")"
+                << exit(FatalIOError);
+        }
+        const labelList out(pointsOutside(x));
+        if (out.size())
+        {
+            FatalIOErrorInFunction(dict_)
+                << "capsule " << c.name << " crosses the boundary of the mesh:"
+                << " " << out.size() << " of its " << x.size()
+                << " membrane points are outside, e.g. " << x[out[0]]
+                << ". Move its centre or reduce its size"
+                << exit(FatalIOError);
+        }
+    }
+
+    // No two capsules overlapping
+    forAll(capsules_, i)
+    {
+        const surfaceGeometry gi(capsules_[i].membrane->geometry());
+        const boundBox bi(capsules_[i].membrane->points(), false);
+        for (label j = i + 1; j < capsules_.size(); ++j)
+        {
+            const boundBox bj(capsules_[j].membrane->points(), false);
+            if (!bi.overlaps(bj))
+            {
+                continue;
+            }
+            const surfaceGeometry gj(capsules_[j].membrane->geometry());
+            const pointField xj(capsules_[j].membrane->points());
+            for (const point& p : xj)
+            {
+                if (winding(gi, p) > 0.5)
+                {
+                    FatalIOErrorInFunction(dict_)
+                        << "capsules " << capsules_[i].name << " and "
+                        << capsules_[j].name << " overlap (the point " << p
+                        << " of " << capsules_[j].name << " is inside "
+                        << capsules_[i].name << "): move their centres apart"
+                        << exit(FatalIOError);
+                }
+            }
+        }
+    }
+
+    // Walls and inlets within reach of a capsule need the boundary
+    // correction u_wall - u_l
+    const volVectorField::Boundary& Ub = U_.boundaryField();
+    forAll(Ub, patchi)
+    {
+        const fvPatch& p = mesh_.boundary()[patchi];
+        if (p.coupled() || !Ub[patchi].fixesValue() || Ub[patchi].type() == "ggemVelocity")
+        {
+            continue;
+        }
+        scalar distance = GREAT;
+        for (const capsule& c : capsules_)
+        {
+            const pointField x(c.membrane->points());
+            const boundBox bb(x, false);
+            for (const point& f : p.Cf())
+            {
+                distance = min(distance, mag(f - bb.nearest(f)));
+            }
+        }
+        reduce(distance, minOp<scalar>());
+        if (distance < kernel_->cutoff())
+        {
+            FatalIOErrorInFunction(dict_)
+                << "patch " << p.name() << " of U has type "
+                << Ub[patchi].type() << " within the cut-off "
+                << kernel_->cutoff() << " of a capsule (distance "
+                << distance << "): walls and inlets that a capsule can reach "
+                << "need 'type ggemVelocity; uWall <value>;' in "
+                << U_.objectPath() << exit(FatalIOError);
+        }
+        if (Pstream::master() && distance < GREAT)
+        {
+            WarningInFunction
+                << "patch " << p.name() << " of U has type "
+                << Ub[patchi].type() << ", not ggemVelocity: its no-slip "
+                << "condition will be wrong if a capsule comes within "
+                << kernel_->cutoff() << " of it" << endl;
+        }
+    }
+
+    // The time step against the stability estimate
+    const scalar dt = mesh_.time().deltaTValue();
+    const scalar dtStable = stableTimeStep();
+    if (dt > dtStable)
+    {
+        WarningInFunction
+            << "deltaT = " << dt << " exceeds the stability estimate "
+            << dtStable << " (" << dt/dtStable << " times; "
+            << "docs/coupling.md): expect the membranes to go unstable"
+            << endl;
+    }
+}
+
+
+Foam::string Foam::capsuleCloud::instability() const
+{
+    for (const capsule& c : capsules_)
+    {
+        const capsuleMembrane& m = c.membrane();
+        const capsuleMembrane::diagnostics& d = m.diag();
+        const std::vector<double>& coeffs = m.coefficients();
+        for (size_t k = 0; k < coeffs.size(); ++k)
+        {
+            if (!std::isfinite(coeffs[k]))
+            {
+                return "capsule " + c.name + ": the membrane position is not "
+                    "finite (coefficient " + Foam::name(label(k)) + ")";
+            }
+        }
+        if (!std::isfinite(d.maxForceDensity) || !std::isfinite(d.maxTension))
+        {
+            return "capsule " + c.name + ": the membrane force is not finite";
+        }
+        if (d.maxDilation > maxDilation_ || d.minDilation < 1/maxDilation_)
+        {
+            return "capsule " + c.name + ": the local area ratio left ["
+                + Foam::name(1/maxDilation_) + ", " + Foam::name(maxDilation_)
+                + "] (" + Foam::name(d.minDilation) + " to "
+                + Foam::name(d.maxDilation) + ")";
+        }
+
+        const surfaceGeometry g(m.geometry());
+        for (label p = 0; p < g.size(); ++p)
+        {
+            if (g[p].J <= 0 || !std::isfinite(g[p].J))
+            {
+                return "capsule " + c.name + ": the membrane folded (zero or"
+                    " negative area element near " + Foam::name(g[p].x) + ")";
+            }
+        }
+        const scalar V = g.volume();
+        if (!(V > 0.5*c.targetVolume && V < 2*c.targetVolume))
+        {
+            return "capsule " + c.name + ": the volume changed to "
+                + Foam::name(V/c.targetVolume) + " times the initial";
+        }
+    }
+
+    if (!freeSpace_)
+    {
+        for (const capsule& c : capsules_)
+        {
+            const pointField x(c.membrane->points());
+            const labelList out(pointsOutside(x));
+            if (out.size())
+            {
+                return "capsule " + c.name + ": " + Foam::name(out.size())
+                    + " membrane points left the mesh, e.g. "
+                    + Foam::name(x[out[0]]);
+            }
+        }
+    }
+
+    return string::null;
+}
+
+
+void Foam::capsuleCloud::restoreLastGood()
+{
+    for (capsule& c : capsules_)
+    {
+        if (c.lastGood.size())
+        {
+            c.membrane->setCoefficients(c.lastGood);
+            c.velocity0 = c.lastGoodVelocity0;
+            c.hasVelocity0 = c.lastGoodHasVelocity0;
+        }
+    }
+    --stepIndex_;
+    computeForces();
+    updateGlobalForcing();
+}
+
+
+// ************************************************************************* //
