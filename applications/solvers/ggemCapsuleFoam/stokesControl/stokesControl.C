@@ -254,6 +254,19 @@ Foam::stokesControl::stokesControl
                 restarted_ = true;
             }
         }
+
+        // A history that stops short (a run killed while writing this time)
+        // would not continue the same trajectory
+        if (restarted_ && nValid_ < n + 1 && U.time().timeIndex() > 0)
+        {
+            IOobject io(prevIO(U_, nValid_ - 1));
+            FatalErrorInFunction
+                << "incomplete write time " << U.time().timeName() << ": "
+                << io.objectPath() << " is missing (a run killed while "
+                << "writing?): start from an earlier write time "
+                << "(startFrom startTime; startTime <time>;)"
+                << exit(FatalError);
+        }
     }
 
     Info<< nl << algorithmName_ << ": global Stokes solve of "
