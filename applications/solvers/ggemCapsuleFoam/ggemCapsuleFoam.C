@@ -76,12 +76,17 @@ int main(int argc, char *argv[])
         capsules->updateGlobalForcing();
     }
 
+    #include "createTimeControls.H"
     #include "createProgress.H"
 
     Info<< "\nStarting time loop\n" << endl;
 
-    while (runTime.loop())
+    while (runTime.run())
     {
+        #include "setDeltaT.H"
+
+        ++runTime;
+
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         // The last good global solution, for a graceful stop

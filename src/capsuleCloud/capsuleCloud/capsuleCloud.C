@@ -13,6 +13,7 @@ License
 #include "capsuleCloud.H"
 #include "interpolationCellPoint.H"
 #include "Time.H"
+#include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -861,22 +862,33 @@ Foam::scalar Foam::capsuleCloud::minPointSpacing() const
 
 Foam::scalar Foam::capsuleCloud::stableTimeStep() const
 {
-    // Explicit limits of the elastic and bending relaxation of a mode of
-    // the grid spacing ds (docs/coupling.md): eta ds/K and eta ds^3/E_B,
-    // K the largest in-plane modulus
-    scalar dt = GREAT;
-    const scalar ds = minPointSpacing();
+    // A membrane mode of wavenumber k relaxes at the rate
+    //     lambda(k) = (K k^2 + E_B k^4) exp(-k^2/(4 xi^2))/(4 eta k),
+    // the elastic and bending stiffness times the mobility of a sheet of
+    // regularised Stokeslets; K is the largest in-plane modulus (3 Es for
+    // neo-Hookean, Es (1 + 2C) for Skalak).  AB2 and Euler are stable for
+    // lambda dt < 1 with k up to the grid's pi/ds (docs/coupling.md; the
+    // stability scan of benchmarks/stability finds the limit 1 to 2 times
+    // this estimate)
+    scalar lambdaMax = 0;
+    const scalar xi = kernel_->xi();
     for (const capsule& c : capsules_)
     {
         const capsuleMembrane& m = c.membrane();
         const scalar K = max(m.law().Es(), m.law().arealModulus());
-        dt = min(dt, eta_*ds/K);
-        if (m.bendingModulus() > 0)
+        const scalar EB = m.bendingModulus();
+        const scalar kMax =
+            constant::mathematical::pi
+           /std::sqrt(m.geometry().area()/m.nPoints());
+        for (label i = 1; i <= 200; ++i)
         {
-            dt = min(dt, eta_*ds*ds*ds/m.bendingModulus());
+            const scalar k = kMax*i/200;
+            const scalar lambda =
+                (K*k*k + EB*k*k*k*k)*std::exp(-k*k/(4*xi*xi))/(4*eta_*k);
+            lambdaMax = max(lambdaMax, lambda);
         }
     }
-    return dt;
+    return lambdaMax > 0 ? 1/lambdaMax : GREAT;
 }
 
 

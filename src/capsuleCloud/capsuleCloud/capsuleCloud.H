@@ -420,7 +420,8 @@ public:
             //- Smallest membrane point spacing sqrt(area/points) of any capsule
             scalar minPointSpacing() const;
 
-            //- Estimate of the largest stable time step (docs/coupling.md)
+            //- Estimate of the largest stable time step of the membranes
+        //  (docs/coupling.md)
             scalar stableTimeStep() const;
 
             //- Print the time spent in each part over the last nSteps

@@ -212,10 +212,11 @@ void Foam::capsuleCloud::checkSetup() const
         }
     }
 
-    // The time step against the stability estimate
+    // The time step against the stability estimate (the limit measured is
+    // 1 to 2 times the estimate)
     const scalar dt = mesh_.time().deltaTValue();
     const scalar dtStable = stableTimeStep();
-    if (dt > dtStable)
+    if (dt > 1.5*dtStable)
     {
         WarningInFunction
             << "deltaT = " << dt << " exceeds the stability estimate "
