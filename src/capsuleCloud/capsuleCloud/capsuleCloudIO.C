@@ -116,10 +116,11 @@ void Foam::capsuleCloud::openOutput()
         os.precision(12);
         os  << "# capsule " << c.name << ": one row per time step; D and"
             << " inclination in the plane of " << flowDir_ << " and "
-            << gradDir_ << nl
+            << gradDir_ << "; strainEnergy = int W dA_0 of the in-plane law"
+            << nl
             << "# Time cx cy cz ux uy uz D inclination areaRatio volumeRatio"
             << " maxDilation minDilation maxTension minTension maxForce"
-            << " volumeFlux volumeCorrected";
+            << " volumeFlux volumeCorrected strainEnergy";
         if (SI_)
         {
             os  << " timeSI cxUm cyUm czUm maxTensionSI maxForcePa";
@@ -187,7 +188,7 @@ void Foam::capsuleCloud::writeTimeSeries
             << ' ' << d.maxDilation << ' ' << d.minDilation << ' '
             << d.maxTension << ' ' << d.minTension << ' '
             << d.maxForceDensity << ' ' << c.volumeFlux << ' '
-            << c.volumeCorrected;
+            << c.volumeCorrected << ' ' << m.strainEnergy();
         if (SI_)
         {
             os  << ' ' << time*timeSI_ << ' ' << 1e6*lengthSI_*centre.x()

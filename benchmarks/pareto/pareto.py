@@ -1,0 +1,199 @@
+"""Speed against error of the shear-flow and L-bend scenes (the Pareto front).
+
+Usage: pareto.py shear|lBend [variant ...]
+
+Each variant changes one setting of the tutorial's default (or several, for
+the finest run, the reference of the errors) and runs once, timed, one core.
+Errors:
+  shear  - D(t* = 5) of the NH capsule at Ca = 0.3 between walls (H = 4a):
+           against the finest run, and against the mean of the published
+           unbounded curves at t* = 5 (which differ from walls at H = 4a by
+           the wall effect, about 2%);
+  lBend  - the largest area change A/A0 - 1 of the NH capsule at Ca = 0.15
+           and its time, against the finest run; the rms difference of the
+           area-change curve from the finest one, relative to its maximum.
+Writes benchmarks/run/pareto/<scene>/pareto.csv, profile.csv and
+pareto_<scene>.png (error against wall time), and prints the tables.
+"""
+
+import collections
+import os
+import sys
+
+import numpy as np
+
+from ggemtools import bench, capsules
+
+def variants(items):
+    """{name: (settings, dict entries)} from (name, settings[, entries]) tuples."""
+    return collections.OrderedDict((i[0], (i[1], i[2] if len(i) > 2 else [])) for i in items)
+
+
+SCENES = {
+    "shear": {
+        "tutorial": "shearFlow",
+        "base": "Ca 0.3; endTime 5; writeInterval 1;",
+        "variants": variants([
+            ("default", ""),
+            ("finest", "cellsPerA 6; alpha 2; N 20; M 40; xi 5; stabilityFraction 0.25; "
+                       "globalTolerance 1e-7;"),
+            ("cellsPerA3_alpha1.5", "cellsPerA 3; alpha 1.5;"),
+            ("cellsPerA6_alpha2", "cellsPerA 6; alpha 2;"),
+            ("cellsPerA6_alpha3", "cellsPerA 6; alpha 3;"),
+            ("alpha1.5", "alpha 1.5;"),
+            ("alpha3", "alpha 3;"),
+            ("N12", "N 12; M 24; xi 3;"),
+            ("N24", "N 24; M 48; xi 6;"),
+            ("M48", "M 48;"),
+            ("xi3", "xi 3;"),
+            ("stability0.25", "stabilityFraction 0.25;"),
+            ("stability1", "stabilityFraction 1;"),
+            ("fixedDeltaT0.04Ca", "adjustTimeStep no; deltaTPerCa 0.04;"),
+            ("tolerance1e-3", "globalTolerance 1e-3;"),
+            ("tolerance1e-4", "globalTolerance 1e-4;"),
+            ("tolerance1e-6", "globalTolerance 1e-6;"),
+            ("extrapolation0", "", [("system/fvSolution", "SIMPLE/extrapolationOrder", 0)]),
+            ("extrapolation1", "", [("system/fvSolution", "SIMPLE/extrapolationOrder", 1)]),
+            ("noAnderson", "", [("system/fvSolution", "SIMPLE/andersonDepth", 0)]),
+            ("unbounded", "unbounded true; cellsPerA 1;"),
+        ]),
+    },
+    "lBend": {
+        "tutorial": "lBend",
+        "base": "Ca 0.15; endTime 16;",
+        "variants": variants([
+            ("default", ""),
+            ("finest", "cellsPerA 6; alpha 2; N 20; M 40; xi 5; globalTolerance 1e-6;"),
+            ("cellsPerA3_alpha1.5", "cellsPerA 3; alpha 1.5;"),
+            ("cellsPerA2_alpha1", "cellsPerA 2; alpha 1;"),
+            ("alpha1.5", "alpha 1.5;"),
+            ("alpha3", "alpha 3;"),
+            ("N12", "N 12; M 24; xi 3;"),
+            ("N20", "N 20; M 40; xi 5;"),
+            ("xi3", "xi 3;"),
+            ("stability0.25", "stabilityFraction 0.25;"),
+            ("stability1", "stabilityFraction 1;"),
+            ("tolerance1e-4", "globalTolerance 1e-4;"),
+            ("tolerance1e-6", "globalTolerance 1e-6;"),
+            ("extrapolation0", "", [("system/fvSolution", "SIMPLE/extrapolationOrder", 0)]),
+            ("noAnderson", "", [("system/fvSolution", "SIMPLE/andersonDepth", 0)]),
+            ("cellsPerA6_alpha2", "cellsPerA 6; alpha 2;"),
+        ]),
+    },
+}
+
+
+def variant(spec):
+    return spec
+
+
+def shear_references(t_eval, Ca=0.3):
+    refs = capsules.curves("nh_shear_D_vs_time_digitized.csv", "D",
+                           filter_fn=lambda r: abs(float(r["Ca_Gs"]) - Ca) < 1e-9)
+    vals = {src: float(np.interp(t_eval, tr, Dr)) for src, (tr, Dr) in refs.items()
+            if tr[-1] >= t_eval}
+    return vals
+
+
+def metrics_shear(s, fin):
+    t, D = s["Time"], s["D"]
+    out = {"D": float(np.interp(5.0, t, D)), "tEnd": float(t[-1])}
+    if fin is not None:
+        out["errorVsFinest"] = abs(out["D"] - fin["D"]) / fin["D"]
+    refs = shear_references(5.0)
+    if refs:
+        mean = float(np.mean(list(refs.values())))
+        out["Dref"] = mean
+        out["errorVsReferences"] = abs(out["D"] - mean) / mean
+    out["volumeDrift"] = float(s["volumeRatio"][-1] - 1)
+    return out
+
+
+def metrics_lbend(s, fin_series):
+    t, A = s["Time"], s["areaRatio"] - 1
+    i = int(np.argmax(A))
+    out = {"maxAreaChange": float(A[i]), "tAtMax": float(t[i]), "tEnd": float(t[-1]),
+           "volumeDrift": float(s["volumeRatio"][-1] - 1)}
+    if fin_series is not None:
+        tf, Af = fin_series["Time"], fin_series["areaRatio"] - 1
+        j = int(np.argmax(Af))
+        out["errorMax"] = abs(A[i] - Af[j]) / Af[j]
+        out["errorTime"] = abs(t[i] - tf[j])
+        tt = np.linspace(0.5, min(t[-1], tf[-1]), 400)
+        out["errorCurve"] = float(np.sqrt(np.mean((np.interp(tt, t, A) - np.interp(tt, tf, Af))**2))
+                                  / Af[j])
+    return out
+
+
+def main(scene, names):
+    spec = SCENES[scene]
+    out = os.path.join(bench.project(), "benchmarks", "run", "pareto", scene)
+    os.makedirs(out, exist_ok=True)
+    variants = spec["variants"]
+    names = names or list(variants)
+    unknown = [n for n in names if n not in variants]
+    if unknown:
+        sys.exit("unknown variant(s) %s; choices: %s" % (unknown, " ".join(variants)))
+    # the finest first: every error is measured against it
+    order = ["finest"] + [n for n in names if n != "finest"]
+    records = {}
+    for name in order:
+        settings, entries = variant(variants[name])
+        print("%s: %s %s" % (scene, name, settings), flush=True)
+        rec = bench.run_variant(spec["tutorial"], os.path.join(out, name),
+                                spec["base"] + " " + settings, entries)
+        if rec["rc"] != 0:
+            print("  failed (rc %s), see %s" % (rec["rc"], rec["case"]), flush=True)
+        records[name] = rec
+
+    fin = bench.series(records["finest"]["case"])
+    finm = metrics_shear(fin, None) if scene == "shear" else None
+    rows, prof = [], []
+    for name in order:
+        rec = records[name]
+        if rec["rc"] != 0:
+            rows.append({"variant": name, "settings": variant(variants[name])[0] or "(default)",
+                         "seconds": rec["seconds"], "status": "failed rc %s" % rec["rc"]})
+            continue
+        s = bench.series(rec["case"])
+        m = metrics_shear(s, finm) if scene == "shear" else metrics_lbend(s, fin)
+        p = bench.profile(rec["case"])
+        row = collections.OrderedDict(variant=name,
+                                      settings=variant(variants[name])[0] or
+                                      "; ".join("%s %s" % (e[1], e[2]) for e in variant(variants[name])[1])
+                                      or "(default)",
+                                      seconds=rec["seconds"], steps=p["steps"],
+                                      msPerStep=p["total"], simpleIterations=p["simpleIterations"],
+                                      status="ok")
+        row.update(m)
+        rows.append(row)
+        prow = collections.OrderedDict(variant=name, steps=p["steps"])
+        prow.update((k, p[k]) for k in bench.PARTS)
+        prow["total"] = p["total"]
+        prow["simpleIterations"] = p["simpleIterations"]
+        prow["globalShare"] = p["global solve"] / p["total"] if p["total"] else float("nan")
+        prof.append(prow)
+
+    print("\nSpeed against error, %s (one core; wall time of the solver):" % scene)
+    capsules.write_rows(os.path.join(out, "pareto.csv"), rows)
+    print("Per-step profile (ms, mean over the steps after the first two):")
+    capsules.write_rows(os.path.join(out, "profile.csv"), prof)
+
+    ok = [r for r in rows if r["status"] == "ok" and r["variant"] != "finest"]
+    err = "errorVsFinest" if scene == "shear" else "errorMax"
+    front = [r["variant"] for r in ok if bench.on_front(ok, "seconds", err, r["variant"])]
+    print("on the front (%s against seconds): %s" % (err, " ".join(front)))
+    print("default on the front: %s" % ("yes" if "default" in front else "no"))
+    title = {"shear": "NH capsule in shear, Ca = 0.3, walls H = 4a: |D(t*=5) - D_finest|/D_finest",
+             "lBend": "L-bend, Ca = 0.15: |max(A/A0-1) - finest|/finest"}[scene]
+    bench.loglog_front(os.path.join(out, "pareto_%s.png" % scene), ok, "seconds", err,
+                       "variant", title, "wall time of the run (s, one core)",
+                       "relative error against the finest run", highlight="default")
+    with open(os.path.join(out, "front.txt"), "w") as f:
+        f.write(" ".join(front) + "\n")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2 or sys.argv[1] not in SCENES:
+        sys.exit(__doc__)
+    main(sys.argv[1], sys.argv[2:])

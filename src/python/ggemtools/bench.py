@@ -1,0 +1,183 @@
+"""Benchmark runs of the tutorials: one variant of a scene per case folder.
+
+A variant is a tutorial with settings appended to system/parameters.override
+(and optionally entries set in other dictionaries); each runs Allrun.pre and
+the solver once, timed, and leaves a 'benchmark.json' with its wall time and
+settings, so that an interrupted study resumes where it stopped and a study
+run twice reuses what it has.
+"""
+
+import json
+import os
+import re
+import shutil
+import subprocess
+import time
+
+import numpy as np
+
+from ggemtools import capsules
+
+PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solve", "output")
+
+
+def project():
+    return os.environ["GGEM_PROJECT_DIR"]
+
+
+def solver_env():
+    env = dict(os.environ)
+    env.setdefault("OMPI_MCA_btl_vader_single_copy_mechanism", "none")
+    return env
+
+
+def run_variant(tutorial, case, settings, dict_entries=(), np_ranks=1, force=False,
+                timeout=None, application="ggemCapsuleFoam"):
+    """Run <tutorial> in <case> with <settings> (text of parameters.override).
+
+    dict_entries: (file, entry, value) set with foamDictionary after the copy.
+    Returns the record of benchmark.json: settings, seconds (wall time of the
+    solver), rc, maxRSS (kB, of the solver), and the case path.
+    """
+    record_path = os.path.join(case, "benchmark.json")
+    key = {"tutorial": tutorial, "settings": settings,
+           "dict_entries": [list(e) for e in dict_entries], "np": np_ranks}
+    if not force and os.path.exists(record_path):
+        rec = json.load(open(record_path))
+        if rec.get("key") == key:
+            return rec
+    if os.path.exists(case):
+        shutil.rmtree(case)
+    src = os.path.join(project(), "tutorials", tutorial)
+    os.makedirs(case)
+    for item in ("0.orig", "constant", "system", "Allrun.pre"):
+        p = os.path.join(src, item)
+        (shutil.copytree if os.path.isdir(p) else shutil.copy2)(p, os.path.join(case, item))
+    with open(os.path.join(case, "system", "parameters.override"), "w") as f:
+        f.write(settings + "\n")
+    env = solver_env()
+    for file, entry, value in dict_entries:
+        subprocess.run(["foamDictionary", "-entry", entry, "-set", str(value),
+                        os.path.join(case, file)], check=True, env=env,
+                       stdout=subprocess.DEVNULL)
+    with open(os.path.join(case, "log.Allrun.pre"), "w") as log:
+        subprocess.run(["./Allrun.pre"], cwd=case, check=True, env=env, stdout=log,
+                       stderr=subprocess.STDOUT)
+    cmd = [application]
+    if np_ranks > 1:
+        with open(os.path.join(case, "log.decomposePar"), "w") as log:
+            subprocess.run(["decomposePar", "-force"], cwd=case, check=True, env=env,
+                           stdout=log, stderr=subprocess.STDOUT)
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(np_ranks),
+               application, "-parallel"]
+    start = time.time()
+    memory = []             # (seconds, resident kB) of the solver, sampled
+    rc = None
+    with open(os.path.join(case, "log." + application), "w") as log:
+        proc = subprocess.Popen(cmd, cwd=case, env=env, stdout=log, stderr=subprocess.STDOUT)
+        while rc is None:
+            try:
+                rc = proc.wait(timeout=1.0)
+            except subprocess.TimeoutExpired:
+                memory.append((time.time() - start, resident_kB(proc.pid)))
+                if timeout and time.time() - start > timeout:
+                    proc.kill()
+                    proc.wait()
+                    rc = "timeout"
+    seconds = time.time() - start
+    rec = {"key": key, "case": case, "seconds": seconds, "rc": rc,
+           "memory_kB": memory[::max(1, len(memory) // 200)]}
+    with open(record_path, "w") as f:
+        json.dump(rec, f, indent=1)
+    return rec
+
+
+def resident_kB(pid):
+    """Resident memory of a process and its children (mpirun's ranks), kB."""
+    total = 0
+    pids = [pid]
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                if int(open("/proc/%s/stat" % entry).read().rsplit(")", 1)[1].split()[1]) == pid:
+                    pids.append(int(entry))
+            except (OSError, IndexError, ValueError):
+                pass
+    for p in pids:
+        try:
+            for line in open("/proc/%d/status" % p):
+                if line.startswith("VmRSS:"):
+                    total += int(line.split()[1])
+        except OSError:
+            pass
+    return total
+
+
+def profile(case, application="ggemCapsuleFoam", skip=2):
+    """Mean ms per step of each part and of the SIMPLEC iterations.
+
+    The first 'skip' steps (the solve from rest) are left out.
+    """
+    log = open(os.path.join(case, "log." + application)).read()
+    rows = []
+    for m in re.finditer(r"Capsules: ms per part: (.*)", log):
+        parts = dict((k.strip(), float(v)) for k, v in
+                     re.findall(r"([a-z ]+?) ([0-9.eE+-]+)(?:,|$)", m.group(1)))
+        rows.append(parts)
+    its = [int(x) for x in re.findall(r"^SIMPLE: (\d+) iterations", log, re.M)]
+    out = {"steps": len(rows)}
+    rows = rows[skip:] if len(rows) > skip else rows
+    for p in PARTS:
+        vals = [r.get(p, 0.0) for r in rows]
+        out[p] = float(np.mean(vals)) if vals else float("nan")
+    its = its[skip:] if len(its) > skip else its
+    out["simpleIterations"] = float(np.mean(its)) if its else 0.0
+    out["total"] = sum(out[p] for p in PARTS)
+    return out
+
+
+def series(case, capsule="capsule0"):
+    return capsules.read_series(case, capsule)
+
+
+def loglog_front(path, rows, x, y, label, title, xlabel, ylabel, highlight=None):
+    """Log-log plot of y against x for the rows, labelled, with the Pareto front."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    pts = [(r[x], r[y], r[label]) for r in rows
+           if np.isfinite(r.get(x, np.nan)) and np.isfinite(r.get(y, np.nan)) and r[y] > 0]
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for xv, yv, lab in pts:
+        style = "r*" if lab == highlight else "bo"
+        ax.loglog(xv, yv, style, ms=10 if lab == highlight else 5)
+        ax.annotate(lab, (xv, yv), fontsize=6, xytext=(3, 3), textcoords="offset points")
+    front = pareto_front([(p[0], p[1]) for p in pts])
+    if front:
+        ax.loglog([p[0] for p in front], [p[1] for p in front], "g-", lw=1, label="Pareto front")
+        ax.legend(fontsize=7)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=8)
+    ax.grid(True, which="both", lw=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def pareto_front(points):
+    """The points not dominated in (cost, error), sorted by cost."""
+    front = []
+    for c, e in sorted(points):
+        if not front or e < front[-1][1]:
+            front.append((c, e))
+    return front
+
+
+def on_front(rows, x, y, name, label="variant"):
+    pts = [(r[x], r[y]) for r in rows if np.isfinite(r.get(y, np.nan)) and r[y] > 0]
+    me = [(r[x], r[y]) for r in rows if r[label] == name]
+    if not me:
+        return False
+    c, e = me[0]
+    return not any(cc <= c and ee < e for cc, ee in pts if (cc, ee) != (c, e))
