@@ -82,7 +82,12 @@ int main(int argc, char *argv[])
         for (label r = 0; r < repeat; ++r)
         {
             p = dimensionedScalar(p.dimensions(), Zero);
-            fvScalarMatrix pEqn(fvm::laplacian(p) == fvc::div(phi));
+            // unit rAU: only the cost of the solve matters
+            fvScalarMatrix pEqn
+            (
+                fvm::laplacian(dimensionedScalar("rAU", dimTime, 1), p)
+             == fvc::div(phi)
+            );
             pEqn.setReference(0, 0);
 
             clockValue clock(true);
