@@ -37,14 +37,16 @@ CASES = collections.OrderedDict([
     # two capsules nearly touching
     ("nearContact", ("capsulePair", "dx0 2.2; dy0 0.2; endTime 20; writeInterval 2;", [],
                      "pair, Ca = 0.05, initial gap 0.1a (surfaces of radius 1.05)")),
-    # the default time step times 2 and 5
+    # the default time step times 2 (adaptive, stabilityFraction 1) and 5
+    # (fixed: 5 x 0.5 x the initial estimate, 0.1166 in shear at Ca = 0.3 and
+    # 0.056 in the L-bend at Ca = 0.15; stabilityFraction is limited to 2)
     ("shearDeltaTx2", ("shearFlow", "Ca 0.3; endTime 10; stabilityFraction 1;", [],
                        "shear Ca = 0.3, 2x the default time step")),
-    ("shearDeltaTx5", ("shearFlow", "Ca 0.3; endTime 10; stabilityFraction 2.5;", [],
+    ("shearDeltaTx5", ("shearFlow", "Ca 0.3; endTime 10; adjustTimeStep no; deltaTPerCa 0.97;", [],
                        "shear Ca = 0.3, 5x the default time step")),
     ("lBendDeltaTx2", ("lBend", "Ca 0.15; endTime 16; stabilityFraction 1;", [],
                        "L-bend Ca = 0.15, 2x the default time step")),
-    ("lBendDeltaTx5", ("lBend", "Ca 0.15; endTime 16; stabilityFraction 2.5;", [],
+    ("lBendDeltaTx5", ("lBend", "Ca 0.15; endTime 16; adjustTimeStep no; deltaTPerCa 0.93;", [],
                        "L-bend Ca = 0.15, 5x the default time step")),
 ])
 
