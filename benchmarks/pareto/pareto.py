@@ -38,6 +38,7 @@ SCENES = {
             ("finest", "cellsPerA 6; alpha 2; N 20; M 40; xi 5; stabilityFraction 0.25; "
                        "globalTolerance 1e-7;"),
             ("cellsPerA3_alpha1.5", "cellsPerA 3; alpha 1.5;"),
+            ("cellsPerA5_alpha2", "cellsPerA 5; alpha 2;"),
             ("cellsPerA6_alpha2", "cellsPerA 6; alpha 2;"),
             ("cellsPerA6_alpha3", "cellsPerA 6; alpha 3;"),
             ("alpha1.5", "alpha 1.5;"),
@@ -95,9 +96,17 @@ def shear_references(t_eval, Ca=0.3):
     return vals
 
 
+def value_at(t, y, te):
+    """y at te, extrapolated linearly past the last row: a row is the state a
+    step starts from, so the end time's state has none."""
+    if te <= t[-1]:
+        return float(np.interp(te, t, y))
+    return float(y[-1] + (y[-1] - y[-2]) * (te - t[-1]) / (t[-1] - t[-2]))
+
+
 def metrics_shear(s, fin):
     t, D = s["Time"], s["D"]
-    out = {"D": float(np.interp(5.0, t, D)), "tEnd": float(t[-1])}
+    out = {"D": value_at(t, D, 5.0), "tEnd": float(t[-1])}
     if fin is not None:
         out["errorVsFinest"] = abs(out["D"] - fin["D"]) / fin["D"]
     refs = shear_references(5.0)
@@ -123,6 +132,36 @@ def metrics_lbend(s, fin_series):
         out["errorCurve"] = float(np.sqrt(np.mean((np.interp(tt, t, A) - np.interp(tt, tf, Af))**2))
                                   / Af[j])
     return out
+
+
+def richardson(rows):
+    """Mesh-converged D from the runs at 4, 5 and 6 cells per a (alpha = 2,
+    N = 16, xi = 4): D(h) = D0 + c h^p, p from the three; prints p, D0 and
+    each variant's deviation from D0 (errorVsExtrapolated)."""
+    by = {r["variant"]: r for r in rows if r.get("status") == "ok"}
+    names = ("default", "cellsPerA5_alpha2", "cellsPerA6_alpha2")
+    if not all(n in by for n in names):
+        return
+    h = np.array([1 / 4.0, 1 / 5.0, 1 / 6.0])
+    D = np.array([by[n]["D"] for n in names])
+    ratio = (D[0] - D[1]) / (D[1] - D[2])
+
+    def f(p):
+        return (h[0]**p - h[1]**p) / (h[1]**p - h[2]**p) - ratio
+    lo, hi = 0.2, 6.0
+    if f(lo) * f(hi) > 0:
+        print("Richardson: no order in [0.2, 6] fits (ratio %.3g)" % ratio)
+        return
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if f(lo) * f(mid) > 0 else (lo, mid)
+    p = 0.5 * (lo + hi)
+    D0 = D[2] - (D[1] - D[2]) * h[2]**p / (h[1]**p - h[2]**p)
+    print("Richardson (4, 5, 6 cells per a, N = 16, xi = 4): observed order %.2f, "
+          "mesh-converged D = %.5f" % (p, D0))
+    for r in rows:
+        if r.get("status") == "ok":
+            r["errorVsExtrapolated"] = abs(r["D"] - D0) / D0
 
 
 def main(scene, names):
@@ -174,12 +213,16 @@ def main(scene, names):
         prow["globalShare"] = p["global solve"] / p["total"] if p["total"] else float("nan")
         prof.append(prow)
 
+    if scene == "shear":
+        richardson(rows)
     print("\nSpeed against error, %s (one core; wall time of the solver):" % scene)
     capsules.write_rows(os.path.join(out, "pareto.csv"), rows)
     print("Per-step profile (ms, mean over the steps after the first two):")
     capsules.write_rows(os.path.join(out, "profile.csv"), prof)
 
-    ok = [r for r in rows if r["status"] == "ok" and r["variant"] != "finest"]
+    # the front of the scene itself: the unbounded variant has no walls (its
+    # difference is the walls' effect), shown in the table only
+    ok = [r for r in rows if r["status"] == "ok" and r["variant"] not in ("finest", "unbounded")]
     err = "errorVsFinest" if scene == "shear" else "errorMax"
     front = [r["variant"] for r in ok if bench.on_front(ok, "seconds", err, r["variant"])]
     print("on the front (%s against seconds): %s" % (err, " ".join(front)))

@@ -7,7 +7,7 @@ H = 4a, 50 steps of 0.012): the mean ms per step of each part (steps after
 the first two) against
   cells  - cells per a 3, 4, 5, 6 at alpha = 1.5 (13,824 to 110,592 cells),
            N = 16;
-  points - N = 8, 12, 16, 24, 32 (M = 2N, xi = N/4: the same xi ds) at 4
+  points - N = 12, 16, 24, 32 (M = 2N, xi = N/4: the same xi ds) at 4
            cells per a (32,768 cells), alpha = 2.
 Fits the exponent p of cost ~ size^p for each part, the whole step, and the
 step without the global solve.  Writes benchmarks/run/scaling/{scaling.csv,
@@ -28,7 +28,7 @@ STUDIES = collections.OrderedDict([
     ("cells", [("cellsPerA%d" % c, "cellsPerA %d; alpha 1.5;" % c, (8 * c)**3)
                for c in (3, 4, 5, 6)]),
     ("points", [("N%d" % n, "N %d; M %d; xi %g;" % (n, 2 * n, n / 4.0), 2 * n * n)
-                for n in (8, 12, 16, 24, 32)]),
+                for n in (12, 16, 24, 32)]),
 ])
 
 
