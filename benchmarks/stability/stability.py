@@ -64,7 +64,8 @@ def stop_reason(case):
     m = re.search(r"--> FOAM FATAL[^\n]*\n([^\n]*\n){0,3}", log)
     if m:
         return " ".join(m.group(0).split())[:200]
-    if "Floating point exception" in log or "sigFpe" in log:
+    # (not the banner's "Floating point exception trapping enabled")
+    if re.search(r"Foam::sigFpe::sigHandler|Floating point exception \(core dumped\)", log):
         return "floating point exception"
     return "" if re.search(r"^End\s*$", log, re.M) else "no End in the log"
 
@@ -95,9 +96,14 @@ def main(names):
         try:
             s = capsules.read_series(case)
             t = s["Time"]
-            row["tReached"] = float(t[-1])
+            # the last time reached (the series' last row is the state the
+            # last step started from)
+            log = open(os.path.join(case, "log.ggemCapsuleFoam")).read()
+            times = re.findall(r"^Time = (\S+)", log, re.M)
+            row["tReached"] = float(times[-1]) if times else float(t[-1])
             row["tEnd"] = tEnd
-            row["ranToEnd"] = "yes" if rec["rc"] == 0 and t[-1] >= tEnd - 1e-6 else "no"
+            row["ranToEnd"] = ("yes" if rec["rc"] == 0 and re.search(r"^End\s*$", log, re.M)
+                               and row["tReached"] >= tEnd - 1e-6 else "no")
             # over every capsule of the case
             alls = [capsules.read_series(case, os.path.basename(f)[:-4]) for f in
                     sorted(glob.glob(os.path.join(case, "postProcessing", "capsules", "0",

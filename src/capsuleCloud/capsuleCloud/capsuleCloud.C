@@ -775,6 +775,19 @@ void Foam::capsuleCloud::move(const volVectorField& U)
             c.volumeCorrected += dn*fine.area()/c.targetVolume;
         }
 
+        // A capsule whose centre left the periodic domain re-enters it on
+        // the other side (the time series reports the unwrapped centre)
+        if (lattice_.periods().size())
+        {
+            const pointField xm(c.membrane->points());
+            const vector s(lattice_.wrapShift(sum(xm)/xm.size()));
+            if (magSqr(s) > 0)
+            {
+                c.membrane->setPoints(xm + s);
+                c.periodShift += s;
+            }
+        }
+
         c.velocity0 = u[ci];
         c.hasVelocity0 = true;
     }
@@ -809,12 +822,14 @@ Foam::tmp<Foam::vectorField> Foam::capsuleCloud::globalVelocity
     tmp<vectorField> tu(new vectorField(x.size(), Zero));
     vectorField& u = tu.ref();
 
-    // Each point from the lowest-numbered processor that holds it
+    // Each point, wrapped into the periodic domain, from the lowest-numbered
+    // processor that holds it
+    const pointField xw(wrapped(x));
     labelList holder(x.size(), labelMax);
     labelList cells(x.size(), -1);
     forAll(x, p)
     {
-        cells[p] = mesh_.findCell(x[p]);
+        cells[p] = mesh_.findCell(xw[p]);
         if (cells[p] >= 0)
         {
             holder[p] = Pstream::myProcNo();
@@ -835,7 +850,7 @@ Foam::tmp<Foam::vectorField> Foam::capsuleCloud::globalVelocity
         }
         if (holder[p] == Pstream::myProcNo())
         {
-            u[p] = interp.interpolate(x[p], cells[p]);
+            u[p] = interp.interpolate(xw[p], cells[p]);
         }
     }
     Pstream::listCombineGather(u, plusEqOp<vector>());

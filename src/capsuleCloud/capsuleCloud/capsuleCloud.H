@@ -151,6 +151,7 @@ public:
         scalar targetVolume = 0;        //!< volume kept by the correction
         scalar volumeCorrected = 0;     //!< sum of the corrections / V0
         scalar volumeFlux = 0;          //!< flux removed in the last step / V0
+        vector periodShift = Zero;      //!< sum of the periodic wraps
         std::vector<double> lastGood;   //!< coefficients before the step
         vectorField lastGoodVelocity0;
         bool lastGoodHasVelocity0 = false;
@@ -294,6 +295,9 @@ private:
 
         //- Indices of the points that no processor's cells hold
         labelList pointsOutside(const UList<point>& x) const;
+
+        //- The points moved by whole periods into the periodic domain
+        tmp<pointField> wrapped(const UList<point>& x) const;
 
         //- Fatal errors for a set-up that cannot run (before any output)
         void checkSetup() const;

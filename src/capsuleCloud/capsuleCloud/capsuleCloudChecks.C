@@ -44,13 +44,32 @@ namespace
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::tmp<Foam::pointField> Foam::capsuleCloud::wrapped
+(
+    const UList<point>& x
+) const
+{
+    tmp<pointField> txw(new pointField(x));
+    if (lattice_.periods().size())
+    {
+        pointField& xw = txw.ref();
+        forAll(xw, p)
+        {
+            xw[p] += lattice_.wrapShift(xw[p]);
+        }
+    }
+    return txw;
+}
+
+
 Foam::labelList Foam::capsuleCloud::pointsOutside(const UList<point>& x) const
 {
-    // Points found in no processor's cells
+    // Points found in no processor's cells (after the periodic wrap)
+    const pointField xw(wrapped(x));
     labelList found(x.size(), 0);
     forAll(x, p)
     {
-        if (mesh_.findCell(x[p]) >= 0)
+        if (mesh_.findCell(xw[p]) >= 0)
         {
             found[p] = 1;
         }

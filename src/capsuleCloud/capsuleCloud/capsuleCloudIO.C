@@ -79,6 +79,7 @@ bool Foam::capsuleCloud::readState()
 
         c.targetVolume = s.getOrDefault<scalar>("targetVolume", c.targetVolume);
         c.volumeCorrected = s.getOrDefault<scalar>("volumeCorrected", 0);
+        c.periodShift = s.getOrDefault<vector>("periodShift", Zero);
         c.hasVelocity0 = s.get<bool>("hasVelocity0");
         if (c.hasVelocity0)
         {
@@ -116,8 +117,8 @@ void Foam::capsuleCloud::openOutput()
         os.precision(12);
         os  << "# capsule " << c.name << ": one row per time step; D and"
             << " inclination in the plane of " << flowDir_ << " and "
-            << gradDir_ << "; strainEnergy = int W dA_0 of the in-plane law"
-            << nl
+            << gradDir_ << "; strainEnergy = int W dA_0 of the in-plane law;"
+            << " (cx cy cz) unwrapped across periodic boundaries" << nl
             << "# Time cx cy cz ux uy uz D inclination areaRatio volumeRatio"
             << " maxDilation minDilation maxTension minTension maxForce"
             << " volumeFlux volumeCorrected strainEnergy";
@@ -158,7 +159,8 @@ void Foam::capsuleCloud::writeTimeSeries
 
         const surfaceGeometry fine(m.geometry());
         const scalar V = fine.volume();
-        const vector centre = fine.centroid();
+        // unwrapped: continuous across periodic boundaries
+        const vector centre = fine.centroid() - c.periodShift;
         scalar D, incl;
         surfaceGeometry::taylorDeformation
         (
@@ -217,6 +219,7 @@ bool Foam::capsuleCloud::writeData(Ostream& os) const
         os.writeEntry("coefficients", scalarList(coeffs.begin(), coeffs.end()));
         os.writeEntry("targetVolume", c.targetVolume);
         os.writeEntry("volumeCorrected", c.volumeCorrected);
+        os.writeEntry("periodShift", c.periodShift);
         os.writeEntry("hasVelocity0", c.hasVelocity0);
         if (c.hasVelocity0)
         {

@@ -151,4 +151,20 @@ Foam::List<Foam::vector> Foam::periodicLattice::shifts
 }
 
 
+Foam::vector Foam::periodicLattice::wrapShift(const point& x) const
+{
+    vector s(Zero);
+    const vector span(domain_.span());
+    for (const vector& P : periods_)
+    {
+        // The period oriented along the domain, so that whole periods are
+        // counted from the domain's lower corner
+        const vector d((P & span) < 0 ? -P : P);
+        const scalar n = std::floor(((x + s - domain_.min()) & d)/(d & d));
+        s -= n*d;
+    }
+    return s;
+}
+
+
 // ************************************************************************* //

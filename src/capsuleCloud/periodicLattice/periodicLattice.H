@@ -82,6 +82,10 @@ public:
         //- Shifts s (including zero) for which sources in 'sources', moved
         //  by s, come within 'range' of the domain
         List<vector> shifts(const boundBox& sources, const scalar range) const;
+
+        //- The shift by whole periods that brings x into the domain along
+        //  each periodic direction (zero inside, and without periods)
+        vector wrapShift(const point& x) const;
 };
 
 
