@@ -12,6 +12,7 @@ non-zero when a check fails.
 
 import collections
 import os
+import re
 import sys
 
 import numpy as np
@@ -31,9 +32,15 @@ def main(end_time):
     sel = mem[:, 0] >= 0.1 * rec["seconds"]
     m0 = mem[sel][0, 1] if sel.any() else float("nan")
     m1 = mem[-1, 1] if len(mem) else float("nan")
+    # the series' last row is the state the last step started from: the
+    # log's last Time and End say whether the run got to its end
+    log = open(os.path.join(rec["case"], "log.ggemCapsuleFoam")).read()
+    times = re.findall(r"^Time = (\S+)", log, re.M)
+    reached = float(times[-1]) if times else 0.0
+    ended = rec["rc"] == 0 and re.search(r"^End\s*$", log, re.M) and reached >= end_time - 1e-6
     p = bench.profile(rec["case"])
     row = collections.OrderedDict(
-        endTime=end_time, tReached=float(t[-1]), steps=p["steps"], seconds=rec["seconds"],
+        endTime=end_time, tReached=reached, steps=p["steps"], seconds=rec["seconds"],
         maxVolumeDrift=float(np.max(np.abs(V - 1))), finalVolumeDrift=float(V[-1] - 1),
         areaRatioMinSecondHalf=float(A[half].min()), areaRatioMaxSecondHalf=float(A[half].max()),
         DMeanSecondHalf=float(D[half].mean()), DRangeSecondHalf=float(D[half].max() - D[half].min()),
@@ -70,7 +77,7 @@ def main(end_time):
     plt.close(fig)
 
     ok = True
-    for good, what in ((rec["rc"] == 0 and t[-1] >= end_time - 1e-6, "ran to the end"),
+    for good, what in ((ended, "ran to the end"),
                        (row["maxVolumeDrift"] < 0.005, "volume within 0.5%"),
                        (row["areaRatioMaxSecondHalf"] - row["areaRatioMinSecondHalf"] < 0.01,
                         "area bounded (range below 1% over the second half)"),

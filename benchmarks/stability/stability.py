@@ -94,7 +94,9 @@ def main(names):
         row = collections.OrderedDict(case=name, what=what, seconds=rec["seconds"], rc=rec["rc"])
         tEnd = end_time(case)
         try:
-            s = capsules.read_series(case)
+            names = sorted(os.path.basename(f)[:-4] for f in
+                           glob.glob(os.path.join(case, "postProcessing", "capsules", "0", "*.dat")))
+            s = capsules.read_series(case, names[0])
             t = s["Time"]
             # the last time reached (the series' last row is the state the
             # last step started from)
@@ -105,11 +107,11 @@ def main(names):
             row["ranToEnd"] = ("yes" if rec["rc"] == 0 and re.search(r"^End\s*$", log, re.M)
                                and row["tReached"] >= tEnd - 1e-6 else "no")
             # over every capsule of the case
-            alls = [capsules.read_series(case, os.path.basename(f)[:-4]) for f in
-                    sorted(glob.glob(os.path.join(case, "postProcessing", "capsules", "0",
-                                                  "capsule*.dat")))]
+            alls = [capsules.read_series(case, n) for n in names]
             row["capsules"] = len(alls)
-            row["maxVolumeDrift"] = max(float(np.max(np.abs(c["volumeRatio"] - 1))) for c in alls)
+            # from the initial volume (pre-inflated capsules start above 1)
+            row["maxVolumeDrift"] = max(float(np.max(np.abs(c["volumeRatio"] / c["volumeRatio"][0] - 1)))
+                                        for c in alls)
             row["maxAreaRatio"] = max(float(np.max(c["areaRatio"])) for c in alls)
             row["minAreaRatio"] = min(float(np.min(c["areaRatio"])) for c in alls)
             row["maxDilation"] = max(float(np.max(c["maxDilation"])) for c in alls)
@@ -138,7 +140,7 @@ def main(names):
     for name, (t, E) in energy.items():
         ax.semilogy(t, np.maximum(E, 1e-12), label=name)
     ax.set_xlabel("time (case units: 1/gammaDot in shear, a/Ubar in the L-bend)")
-    ax.set_ylabel("strain energy int W dA0 (Es a^2)")
+    ax.set_ylabel("strain energy int W dA0 (case units)")
     ax.legend(fontsize=7)
     ax.grid(True, lw=0.3)
     fig.tight_layout()
