@@ -12,7 +12,6 @@ non-zero when a check fails.
 
 import collections
 import os
-import re
 import sys
 
 import numpy as np
@@ -32,12 +31,8 @@ def main(end_time):
     sel = mem[:, 0] >= 0.1 * rec["seconds"]
     m0 = mem[sel][0, 1] if sel.any() else float("nan")
     m1 = mem[-1, 1] if len(mem) else float("nan")
-    # the series' last row is the state the last step started from: the
-    # log's last Time and End say whether the run got to its end
-    log = open(os.path.join(rec["case"], "log.ggemCapsuleFoam")).read()
-    times = re.findall(r"^Time = (\S+)", log, re.M)
-    reached = float(times[-1]) if times else 0.0
-    ended = rec["rc"] == 0 and re.search(r"^End\s*$", log, re.M) and reached >= end_time - 1e-6
+    reached, ended = bench.run_end(rec["case"])
+    ended = ended and rec["rc"] == 0 and reached >= end_time - 1e-6
     p = bench.profile(rec["case"])
     row = collections.OrderedDict(
         endTime=end_time, tReached=reached, steps=p["steps"], seconds=rec["seconds"],

@@ -98,14 +98,10 @@ def main(names):
                            glob.glob(os.path.join(case, "postProcessing", "capsules", "0", "*.dat")))
             s = capsules.read_series(case, names[0])
             t = s["Time"]
-            # the last time reached (the series' last row is the state the
-            # last step started from)
-            log = open(os.path.join(case, "log.ggemCapsuleFoam")).read()
-            times = re.findall(r"^Time = (\S+)", log, re.M)
-            row["tReached"] = float(times[-1]) if times else float(t[-1])
+            reached, ended = bench.run_end(case)
+            row["tReached"] = reached
             row["tEnd"] = tEnd
-            row["ranToEnd"] = ("yes" if rec["rc"] == 0 and re.search(r"^End\s*$", log, re.M)
-                               and row["tReached"] >= tEnd - 1e-6 else "no")
+            row["ranToEnd"] = "yes" if rec["rc"] == 0 and ended and reached >= tEnd - 1e-6 else "no"
             # over every capsule of the case
             alls = [capsules.read_series(case, n) for n in names]
             row["capsules"] = len(alls)

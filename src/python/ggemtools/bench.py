@@ -136,6 +136,16 @@ def profile(case, application="ggemCapsuleFoam", skip=2):
     return out
 
 
+def run_end(case, application="ggemCapsuleFoam"):
+    """(the last time the solver's log reached, whether it ended normally).
+
+    A time series' last row is the state the last step started from, so the
+    end of a run is read from its log."""
+    log = open(os.path.join(case, "log." + application)).read()
+    times = re.findall(r"^Time = (\S+)", log, re.M)
+    return (float(times[-1]) if times else 0.0), bool(re.search(r"^End\s*$", log, re.M))
+
+
 def series(case, capsule="capsule0"):
     return capsules.read_series(case, capsule)
 
