@@ -84,8 +84,9 @@ SCENES = {
 }
 
 
-def variant(spec):
-    return spec
+def describe(settings, entries):
+    """The label of a variant: its settings, else its dictionary entries."""
+    return settings or "; ".join("%s %s" % (e[1], e[2]) for e in entries) or "(default)"
 
 
 def shear_references(t_eval, Ca=0.3):
@@ -168,16 +169,16 @@ def main(scene, names):
     spec = SCENES[scene]
     out = os.path.join(bench.project(), "benchmarks", "run", "pareto", scene)
     os.makedirs(out, exist_ok=True)
-    variants = spec["variants"]
-    names = names or list(variants)
-    unknown = [n for n in names if n not in variants]
+    table = spec["variants"]
+    names = names or list(table)
+    unknown = [n for n in names if n not in table]
     if unknown:
-        sys.exit("unknown variant(s) %s; choices: %s" % (unknown, " ".join(variants)))
+        sys.exit("unknown variant(s) %s; choices: %s" % (unknown, " ".join(table)))
     # the finest first: every error is measured against it
     order = ["finest"] + [n for n in names if n != "finest"]
     records = {}
     for name in order:
-        settings, entries = variant(variants[name])
+        settings, entries = table[name]
         print("%s: %s %s" % (scene, name, settings), flush=True)
         rec = bench.run_variant(spec["tutorial"], os.path.join(out, name),
                                 spec["base"] + " " + settings, entries)
@@ -191,16 +192,14 @@ def main(scene, names):
     for name in order:
         rec = records[name]
         if rec["rc"] != 0:
-            rows.append({"variant": name, "settings": variant(variants[name])[0] or "(default)",
+            rows.append({"variant": name, "settings": describe(*table[name]),
                          "seconds": rec["seconds"], "status": "failed rc %s" % rec["rc"]})
             continue
         s = bench.series(rec["case"])
         m = metrics_shear(s, finm) if scene == "shear" else metrics_lbend(s, fin)
         p = bench.profile(rec["case"])
         row = collections.OrderedDict(variant=name,
-                                      settings=variant(variants[name])[0] or
-                                      "; ".join("%s %s" % (e[1], e[2]) for e in variant(variants[name])[1])
-                                      or "(default)",
+                                      settings=describe(*table[name]),
                                       seconds=rec["seconds"], steps=p["steps"],
                                       msPerStep=p["total"], simpleIterations=p["simpleIterations"],
                                       status="ok")
