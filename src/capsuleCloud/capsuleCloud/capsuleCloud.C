@@ -458,7 +458,9 @@ Foam::capsuleCloud::capsuleCloud
 {
     readSettings();
 
-    cellBins_.reset(new pointBins(mesh_.C().primitiveField(), kernel_->cutoff()));
+    // Bins of half the cut-off: a query visits 3.7 times the points within
+    // the cut-off instead of 6.4 (pointBins)
+    cellBins_.reset(new pointBins(mesh_.C().primitiveField(), 0.5*kernel_->cutoff()));
 
     if (readState())
     {
@@ -558,7 +560,7 @@ void Foam::capsuleCloud::updateGlobalForcing()
             ++k;
         }
     }
-    sourceBins_.reset(new pointBins(sources_, kernel_->cutoff()));
+    sourceBins_.reset(new pointBins(sources_, 0.5*kernel_->cutoff()));
     sourceBounds_ = boundBox(sources_, false);
 
     // rho_g = sum_i f_i g(x - x_i) at the cell centres within the cut-off

@@ -15,10 +15,12 @@ Group
     grpGgemKernels
 
 Description
-    A cell list: the points sorted into a uniform grid of cubic bins no
-    smaller than the search radius, so that the neighbours of any position
-    within that radius are found in the 27 surrounding bins.  Building costs
-    O(n) (counting sort); a query costs the number of points in 27 bins.
+    A cell list: the points sorted into a uniform grid of cubic bins, so
+    that the neighbours of a position within a radius are found in the bins
+    overlapping the box of that radius.  Building costs O(n) (counting
+    sort); a query costs the points of those bins: (2 + 1/m)^3 times the
+    sphere's volume in points for bins of 1/m of the radius (27/4.19 = 6.4
+    times for m = 1, 3.7 for m = 2, the size capsuleCloud uses).
 
     Plain numerical kernel: OpenFOAM vector types only, no mesh.
 

@@ -36,6 +36,32 @@ void Foam::screenedStokeslet::radial
 }
 
 
+Foam::scalar Foam::screenedStokeslet::radialBOverR2
+(
+    const scalar s,
+    const scalar r
+)
+{
+    const scalar x = s*r;
+    if (x >= 0.5)
+    {
+        const scalar P = 2*s/std::sqrt(pi)*std::exp(-x*x);
+        return (std::erf(x)/r - P)/(r*r);
+    }
+    // (E - P)/r^2 = 2 s^3/sqrt(pi) sum_{n>=1} (-1)^(n+1) x^(2n-2) 2n/((2n+1) n!)
+    const scalar x2 = x*x;
+    scalar term = 1;        // (-1)^(n+1) x^(2n-2)/n!
+    scalar sum = 0;
+    for (label n = 1; n <= 16; ++n)
+    {
+        term /= (n > 1 ? -scalar(n) : scalar(1));
+        sum += term*2*n/(2*n + 1);
+        term *= x2;
+    }
+    return 2*s*s*s/std::sqrt(pi)*sum;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::screenedStokeslet::screenedStokeslet
@@ -50,7 +76,9 @@ Foam::screenedStokeslet::screenedStokeslet
     alpha_(alpha),
     xi_(xi),
     cutoff_(cutoffFactor/alpha),
-    c8_(1/(8*pi*eta))
+    c8_(1/(8*pi*eta)),
+    localA_(),
+    localB_()
 {
     if (eta <= 0 || alpha <= 0 || xi <= alpha || cutoffFactor <= 0)
     {
@@ -59,6 +87,31 @@ Foam::screenedStokeslet::screenedStokeslet
             << " got eta " << eta << ", alpha " << alpha << ", xi " << xi
             << ", cut-off " << cutoffFactor << "/alpha" << exit(FatalError);
     }
+
+    // Node spacing 1/(512 xi): the cubic interpolation error of functions
+    // varying on the scale 1/xi is then below 1e-11 relative (unit test)
+    const label n = min(max(label(std::ceil(512*xi_*cutoff_)), label(256)), label(1 << 17));
+    localA_ = radialTable
+    (
+        [this](const scalar r)
+        {
+            scalar Ax, Bx, Aa, Ba;
+            radial(xi_, r, Ax, Bx);
+            radial(alpha_, r, Aa, Ba);
+            return c8_*(Ax - Aa);
+        },
+        cutoff_,
+        n
+    );
+    localB_ = radialTable
+    (
+        [this](const scalar r)
+        {
+            return c8_*(radialBOverR2(xi_, r) - radialBOverR2(alpha_, r));
+        },
+        cutoff_,
+        n
+    );
 }
 
 
@@ -99,15 +152,7 @@ Foam::vector Foam::screenedStokeslet::localVelocity
         return Zero;
     }
     const scalar mr = std::sqrt(r2);
-    scalar Ax, Bx, Aa, Ba;
-    radial(xi_, mr, Ax, Bx);
-    radial(alpha_, mr, Aa, Ba);
-    const scalar A = c8_*(Ax - Aa);
-    if (mr < VSMALL)
-    {
-        return A*f;
-    }
-    return A*f + (c8_*(Bx - Ba)/r2*(r & f))*r;
+    return localA_(mr)*f + (localB_(mr)*(r & f))*r;
 }
 
 

@@ -53,6 +53,11 @@ Description
     Beyond the cut-off r_c = c/alpha (c = 4 by default) the local kernel is
     below 5e-7 of its near value and is neglected.
 
+    The local velocity of the sums (localVelocity) takes the two radial
+    functions of G_l from cubic tables (radialTable, node spacing
+    1/(512 xi): relative error below 1e-11, unit-tested), a quarter of the
+    cost of the direct erf and exp; local() is the direct evaluation.
+
     Plain numerical kernel: OpenFOAM vector types only, no mesh.
 
 SourceFiles
@@ -65,6 +70,7 @@ SourceFiles
 
 #include "vector.H"
 #include "symmTensor.H"
+#include "radialTable.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -94,6 +100,11 @@ class screenedStokeslet
         //- 1/(8 pi eta)
         scalar c8_;
 
+        //- Tables of the radial functions of G_l = A I + B r r on
+        //  [0, cutoff]: A(r) and B(r) (the coefficient of r r, not rhat rhat)
+        radialTable localA_;
+        radialTable localB_;
+
 
     // Private Member Functions
 
@@ -105,6 +116,10 @@ class screenedStokeslet
             scalar& A,
             scalar& B
         );
+
+        //- (E - P)/r^2 of G_s, by its series where s r < 1/2 (the
+        //  difference cancels there)
+        static scalar radialBOverR2(const scalar s, const scalar r);
 
 
 public:

@@ -1,0 +1,178 @@
+/*---------------------------------------------------------------------------*\
+  ggemCapsuleFoam unit tests: the GGEM kernels (screened and regularised
+  Stokeslets, the tabulated local kernel, the cell list) against their
+  closed forms, limits and brute force
+\*---------------------------------------------------------------------------*/
+
+#include "catch2/catch.hpp"
+#include "screenedStokeslet.H"
+#include "radialTable.H"
+#include "pointBins.H"
+#include "mathematicalConstants.H"
+
+#include <random>
+#include <set>
+
+using namespace Foam;
+using constant::mathematical::pi;
+
+namespace
+{
+    double maxAbs(const symmTensor& t)
+    {
+        return cmptMax(cmptMag(t));
+    }
+}
+
+
+TEST_CASE("radialTable: exact for cubics, h^4 for smooth functions", "[kernels]")
+{
+    // An even cubic in r is not a polynomial through r = 0; use the range
+    // away from the first interval for the exactness check
+    const auto cubic = [](const scalar r) { return 1 + 2*r - 3*r*r + 0.5*r*r*r; };
+    const radialTable tc(cubic, 2.0, 64);
+    double err = 0;
+    for (int k = 0; k <= 1000; ++k)
+    {
+        const scalar r = 2*0.05 + (2.0 - 2*0.05)*k/1000.0;   // beyond 3 h
+        err = std::max(err, std::abs(tc(r) - cubic(r)));
+    }
+    CHECK(err < 1e-12);
+
+    // A Gaussian (even): the error falls as h^4
+    const auto g = [](const scalar r) { return std::exp(-4*r*r); };
+    double e1 = 0, e2 = 0;
+    const radialTable t1(g, 2.0, 100), t2(g, 2.0, 200);
+    for (int k = 0; k <= 4000; ++k)
+    {
+        const scalar r = 2.0*k/4000.0;
+        e1 = std::max(e1, std::abs(t1(r) - g(r)));
+        e2 = std::max(e2, std::abs(t2(r) - g(r)));
+    }
+    INFO("errors " << e1 << " " << e2);
+    CHECK(e1 < 1e-6);
+    CHECK(e1/e2 > 12);      // 16 for a fourth-order error
+    CHECK(t1(0) == Approx(1).margin(1e-14));
+    CHECK(t1(2.0) == Approx(g(2.0)).margin(1e-9));
+}
+
+
+TEST_CASE("screenedStokeslet: tabulated local velocity against the direct kernel", "[kernels]")
+{
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const double cases[][2] = {{2, 3}, {2, 4}, {1, 3}, {2, 6}, {1.5, 8}, {1, 12}};
+    for (const auto& c : cases)
+    {
+        const scalar alpha = c[0], xi = c[1];
+        const screenedStokeslet G(1.3, alpha, xi);
+        const scalar scale = maxAbs(G.local(vector(0, 0, 0)));
+        double err = 0;
+        for (int k = 0; k < 20000; ++k)
+        {
+            vector r(u(gen), u(gen), u(gen));
+            r *= G.cutoff()*std::pow(std::abs(u(gen)), 1.5)/max(mag(r), 1e-300);
+            const vector f(u(gen), u(gen), u(gen));
+            const vector exact = G.local(r) & f;
+            err = std::max(err, mag(G.localVelocity(r, f) - exact)/(scale*mag(f)));
+        }
+        INFO("alpha " << alpha << " xi " << xi << ": max error " << err);
+        CHECK(err < 1e-11);
+
+        // At and near r = 0, where the coefficient of r r is a 0/0 limit
+        const vector f(0.3, -1, 0.7);
+        const vector u0 = G.localVelocity(vector::zero, f);
+        const vector uExact = 4/std::sqrt(pi)/(8*pi*1.3)*(xi - alpha)*f;
+        CHECK(mag(u0 - uExact) < 1e-12*mag(uExact));
+        CHECK(mag(G.localVelocity(vector(1e-7, 0, 0), f) - u0) < 1e-9*mag(u0));
+
+        // Beyond the cut-off: nothing
+        CHECK(mag(G.localVelocity(vector(G.cutoff()*1.0001, 0, 0), f)) == 0);
+    }
+}
+
+
+TEST_CASE("screenedStokeslet: the GGEM split and its limits", "[kernels]")
+{
+    const scalar eta = 0.7;
+    const screenedStokeslet G(eta, 2, 5);
+
+    // G_l = G_xi - G_alpha
+    const vector r(0.31, -0.22, 0.4);
+    CHECK(maxAbs(G.local(r) - (G.regularised(r) - G.global(r))) < 1e-14);
+
+    // A wide-open regularisation is the Stokeslet I/r + rr/r^3 over 8 pi eta
+    const screenedStokeslet sharp(eta, 1, 40);
+    const vector x(0.6, 0.5, -0.8);
+    const scalar mx = mag(x);
+    const symmTensor S((symmTensor::I/mx + sqr(x)/(mx*mx*mx))/(8*pi*eta));
+    CHECK(maxAbs(sharp.regularised(x) - S) < 1e-12*maxAbs(S));
+    CHECK(maxAbs(sharp.stokeslet(x) - S) < 1e-14*maxAbs(S));
+
+    // The screening function has unit integral (eq. 3): 4 pi int r^2 g dr
+    const int n = 20000;
+    const scalar R = G.cutoff()*1.5, h = R/n;
+    double I = 0;
+    for (int k = 0; k <= n; ++k)
+    {
+        const scalar rk = k*h;
+        const double w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
+        I += w*4*pi*rk*rk*G.screening(rk*rk);
+    }
+    I *= h/3;
+    CHECK(I == Approx(1).epsilon(1e-9));
+
+    // Beyond the cut-off the local kernel is below 5e-7 of its value at 0
+    const vector rc(G.cutoff(), 0, 0);
+    CHECK(maxAbs(G.local(rc)) < 5e-7*maxAbs(G.local(vector::zero)));
+}
+
+
+TEST_CASE("pointBins: the neighbours are those of brute force, any bin size", "[kernels]")
+{
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> u(-3, 3);
+    pointField pts(2000);
+    forAll(pts, i)
+    {
+        pts[i] = point(u(gen), 0.5*u(gen), 2*u(gen));
+    }
+    for (const scalar radius : {0.4, 1.0, 2.5})
+    {
+        for (const scalar binFraction : {1.0, 0.5, 0.3})
+        {
+            const pointBins bins(pts, radius*binFraction);
+            int mismatches = 0;
+            for (int q = 0; q < 100; ++q)
+            {
+                const point x(1.2*u(gen), u(gen), u(gen));
+                std::set<label> found, expected;
+                bins.forNeighbours
+                (
+                    x, radius,
+                    [&](const label i, const vector& r, const scalar r2)
+                    {
+                        found.insert(i);
+                        if (mag(r - (x - pts[i])) > 1e-14 || std::abs(r2 - magSqr(r)) > 1e-14)
+                        {
+                            ++mismatches;
+                        }
+                    }
+                );
+                forAll(pts, i)
+                {
+                    if (magSqr(x - pts[i]) < radius*radius)
+                    {
+                        expected.insert(i);
+                    }
+                }
+                mismatches += (found != expected);
+            }
+            INFO("radius " << radius << ", bins " << binFraction << " of it");
+            CHECK(mismatches == 0);
+        }
+    }
+}
+
+
+// ************************************************************************* //
