@@ -24,12 +24,16 @@ Description
     at least minIter and at most maxIter iterations; the first solve of a
     run (from the initial fields, or the restart's) to the tighter of
     tolerance and initialTolerance, in at most initialMaxIter.  Each solve
-    starts
-    from the previous solution (warm start), so that a small change of the
-    forcing costs a few iterations; with extrapolationOrder q > 0 it starts
-    from the polynomial extrapolation in time of the last q + 1 solutions
-    (Lagrange, any time steps), whose error is of order q + 1 in the time
-    step instead of first.  The history is written with the fields
+    starts from the previous solution (warm start), so that a small change
+    of the forcing costs a few iterations; with extrapolationOrder q > 0 it
+    starts from the polynomial extrapolation in time of the last q + 1
+    solutions (Lagrange, any time steps), whose truncation error is of order
+    q + 1 in the time step instead of first.  The extrapolation also
+    amplifies the iteration errors of the solutions it combines, by the sum
+    of its weights' magnitudes: 3 for q = 1 (weights 2, -1), 7 for q = 2
+    (3, -3, 1) at equal steps; at the tolerances the tutorials use (1e-4 to
+    1e-3) that amplification dominates, and q = 1 takes the fewest
+    iterations (benchmarks/pareto).  The history is written with the fields
     (U_prevSolve, U_prevSolve2, uniform/prevSolveDeltaT) so that a restart
     starts its solves from the same guesses as the uninterrupted run.
 
@@ -53,7 +57,7 @@ Description
         initialMaxIter              1000;  // the first solve of a run
         initialTolerance            1e-6;  // of the first solve (default)
         tolerance                   1e-8;  // epsilon above
-        extrapolationOrder          2;     // 0 (default), 1 or 2
+        extrapolationOrder          1;     // 0 (default), 1 or 2
         andersonDepth               5;     // 0 (default): plain SIMPLEC
         pRefCell    0;      // closed domains only
         pRefValue   0;
