@@ -18,6 +18,7 @@ pareto_<scene>.png (error against wall time), and prints the tables.
 
 import collections
 import os
+import re
 import sys
 
 import numpy as np
@@ -35,12 +36,14 @@ SCENES = {
         "base": "Ca 0.3; endTime 5; writeInterval 1;",
         "variants": variants([
             ("default", ""),
-            ("finest", "cellsPerA 6; alpha 2; N 20; M 40; xi 5; stabilityFraction 0.25; "
-                       "globalTolerance 1e-7;"),
+            ("finest", "cellsPerA 6; alpha 2; N 24; M 48; xi 6; stabilityFraction 0.25; "
+                       "globalTolerance 1e-6;"),
             ("cellsPerA3_alpha1.5", "cellsPerA 3; alpha 1.5;"),
             ("cellsPerA5_alpha2", "cellsPerA 5; alpha 2;"),
             ("cellsPerA6_alpha2", "cellsPerA 6; alpha 2;"),
             ("cellsPerA6_alpha3", "cellsPerA 6; alpha 3;"),
+            ("cellsPerA5_tolerance1e-5", "cellsPerA 5; alpha 2; globalTolerance 1e-5;"),
+            ("cellsPerA6_tolerance1e-5", "cellsPerA 6; alpha 2; globalTolerance 1e-5;"),
             ("alpha1.5", "alpha 1.5;"),
             ("alpha3", "alpha 3;"),
             ("N12", "N 12; M 24; xi 3;"),
@@ -50,11 +53,11 @@ SCENES = {
             ("stability0.25", "stabilityFraction 0.25;"),
             ("stability1", "stabilityFraction 1;"),
             ("fixedDeltaT0.04Ca", "adjustTimeStep no; deltaTPerCa 0.04;"),
-            ("tolerance1e-3", "globalTolerance 1e-3;"),
+            ("tolerance3e-4", "globalTolerance 3e-4;"),
+            ("tolerance1e-4", "globalTolerance 1e-4;"),
             ("tolerance1e-5", "globalTolerance 1e-5;"),
-            ("tolerance1e-6", "globalTolerance 1e-6;"),
             ("extrapolation0", "", [("system/fvSolution", "SIMPLE/extrapolationOrder", 0)]),
-            ("extrapolation1", "", [("system/fvSolution", "SIMPLE/extrapolationOrder", 1)]),
+            ("extrapolation2", "", [("system/fvSolution", "SIMPLE/extrapolationOrder", 2)]),
             ("noAnderson", "", [("system/fvSolution", "SIMPLE/andersonDepth", 0)]),
             ("unbounded", "unbounded true; cellsPerA 1;"),
         ]),
@@ -74,14 +77,39 @@ SCENES = {
             ("xi3", "xi 3;"),
             ("stability0.25", "stabilityFraction 0.25;"),
             ("stability1", "stabilityFraction 1;"),
+            ("tolerance3e-4", "globalTolerance 3e-4;"),
+            ("tolerance1e-4", "globalTolerance 1e-4;"),
             ("tolerance1e-5", "globalTolerance 1e-5;"),
             ("tolerance1e-6", "globalTolerance 1e-6;"),
             ("extrapolation0", "", [("system/fvSolution", "SIMPLE/extrapolationOrder", 0)]),
+            ("extrapolation2", "", [("system/fvSolution", "SIMPLE/extrapolationOrder", 2)]),
             ("noAnderson", "", [("system/fvSolution", "SIMPLE/andersonDepth", 0)]),
             ("cellsPerA6_alpha2", "cellsPerA 6; alpha 2;"),
         ]),
     },
 }
+
+
+# Settings that benchmarks/stability shows cannot be a default: the shear
+# scene at xi = 3 (N = 16 or 12) goes unstable at Ca = 1.2 (the pointed
+# tips), where xi = 4 runs to the end (cases shearCa1.2, shearCa1.2_xi3)
+UNSTABLE_ELSEWHERE = {"shear": {"xi3", "N12"}}
+
+
+def default_eligible(scene, name, settings, case):
+    """Whether a variant could be a tutorial's default: it keeps the factor-2
+    margin below the stability estimate that benchmarks/stability shows a
+    default needs (the measured limit is 1-2 times the estimate:
+    stabilityFraction <= 0.5), is not known to go unstable in a hard case of
+    the scene, and does not draw the solver's warning on alpha h > 0.6 (the
+    accuracy rule of the GGEM split, README)."""
+    words = settings.replace(";", " ").split()
+    if "stabilityFraction" in words and float(words[words.index("stabilityFraction") + 1]) > 0.5:
+        return False
+    log = open(os.path.join(case, "log.ggemCapsuleFoam")).read()
+    if re.search(r"alpha h = \S+ > 0\.6", log):
+        return False
+    return name not in UNSTABLE_ELSEWHERE.get(scene, ())
 
 
 def describe(settings, entries):
@@ -136,11 +164,13 @@ def metrics_lbend(s, fin_series):
 
 
 def richardson(rows):
-    """Mesh-converged D from the runs at 4, 5 and 6 cells per a (alpha = 2,
-    N = 16, xi = 4): D(h) = D0 + c h^p, p from the three; prints p, D0 and
-    each variant's deviation from D0 (errorVsExtrapolated)."""
+    """Mesh-converged D from the runs at 4, 5 and 6 cells per a at the
+    default N and xi and the tolerance 1e-5 (at the default 1e-3 the finer
+    meshes are not converged: the change per iteration under-estimates the
+    error there): D(h) = D0 + c h^p, p from the three; prints p, D0 and each
+    variant's deviation from D0 (errorVsExtrapolated)."""
     by = {r["variant"]: r for r in rows if r.get("status") == "ok"}
-    names = ("default", "cellsPerA5_alpha2", "cellsPerA6_alpha2")
+    names = ("tolerance1e-5", "cellsPerA5_tolerance1e-5", "cellsPerA6_tolerance1e-5")
     if not all(n in by for n in names):
         return
     h = np.array([1 / 4.0, 1 / 5.0, 1 / 6.0])
@@ -158,8 +188,8 @@ def richardson(rows):
         lo, hi = (mid, hi) if f(lo) * f(mid) > 0 else (lo, mid)
     p = 0.5 * (lo + hi)
     D0 = D[2] - (D[1] - D[2]) * h[2]**p / (h[1]**p - h[2]**p)
-    print("Richardson (4, 5, 6 cells per a, N = 16, xi = 4): observed order %.2f, "
-          "mesh-converged D = %.5f" % (p, D0))
+    print("Richardson (4, 5, 6 cells per a, default N and xi, tolerance 1e-5): "
+          "observed order %.2f, mesh-converged D = %.5f" % (p, D0))
     for r in rows:
         if r.get("status") == "ok":
             r["errorVsExtrapolated"] = abs(r["D"] - D0) / D0
@@ -202,7 +232,9 @@ def main(scene, names):
                                       settings=describe(*table[name]),
                                       seconds=rec["seconds"], steps=p["steps"],
                                       msPerStep=p["total"], simpleIterations=p["simpleIterations"],
-                                      status="ok")
+                                      status="ok",
+                                      eligible=default_eligible(scene, name, table[name][0],
+                                                                rec["case"]))
         row.update(m)
         rows.append(row)
         prow = collections.OrderedDict(variant=name, steps=p["steps"])
@@ -225,14 +257,23 @@ def main(scene, names):
     err = "errorVsFinest" if scene == "shear" else "errorMax"
     front = [r["variant"] for r in ok if bench.on_front(ok, "seconds", err, r["variant"])]
     print("on the front (%s against seconds): %s" % (err, " ".join(front)))
-    print("default on the front: %s" % ("yes" if "default" in front else "no"))
+    # a default must also be stable with margin in the scene's hard cases:
+    # the front of the settings that are
+    safe = [r for r in ok if r["eligible"]]
+    safeFront = [r["variant"] for r in safe if bench.on_front(safe, "seconds", err, r["variant"])]
+    print("on the front of the settings eligible as defaults (stability margin, hard cases, "
+          "alpha h <= 0.6): %s"
+          % " ".join(safeFront))
+    print("default on the front: %s; on the front of the eligible settings: %s"
+          % ("yes" if "default" in front else "no", "yes" if "default" in safeFront else "no"))
     title = {"shear": "NH capsule in shear, Ca = 0.3, walls H = 4a: |D(t*=5) - D_finest|/D_finest",
              "lBend": "L-bend, Ca = 0.15: |max(A/A0-1) - finest|/finest"}[scene]
     bench.loglog_front(os.path.join(out, "pareto_%s.png" % scene), ok, "seconds", err,
                        "variant", title, "wall time of the run (s, one core)",
                        "relative error against the finest run", highlight="default")
     with open(os.path.join(out, "front.txt"), "w") as f:
-        f.write(" ".join(front) + "\n")
+        f.write("front: " + " ".join(front) + "\n")
+        f.write("front of the eligible settings: " + " ".join(safeFront) + "\n")
 
 
 if __name__ == "__main__":

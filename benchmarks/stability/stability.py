@@ -28,6 +28,10 @@ CASES = collections.OrderedDict([
     # and at large Ca: the tips
     ("shearCa1.2", ("shearFlow", "Ca 1.2; endTime 20; writeInterval 2;", [],
                     "NH, no bending, Ca = 1.2 in shear (pointed tips)")),
+    # and at xi = 3, which the Pareto front of Ca = 0.3 would pick: the wider
+    # regularisation does not hold the tips
+    ("shearCa1.2_xi3", ("shearFlow", "Ca 1.2; endTime 20; writeInterval 2; xi 3;", [],
+                        "NH, no bending, Ca = 1.2 in shear, xi = 3")),
     # the parachute in the bend
     ("lBendCa0.45", ("lBend", "Ca 0.45;", [], "L-bend, NH with bending, Ca = 0.45 (parachute)")),
     # the surface 0.2a from the lower wall

@@ -7,6 +7,7 @@ settings, so that an interrupted study resumes where it stopped and a study
 run twice reuses what it has.
 """
 
+import hashlib
 import json
 import os
 import re
@@ -31,6 +32,26 @@ def solver_env():
     return env
 
 
+def tutorial_digest(tutorial):
+    """SHA-1 of the tutorial's inputs (0.orig, constant, system, Allrun.pre)
+    without comments and blank space: part of a variant's key, so that a
+    changed default re-runs the variants built on it (and a changed comment
+    does not)."""
+    src = os.path.join(project(), "tutorials", tutorial)
+    h = hashlib.sha1()
+    for item in ("0.orig", "constant", "system", "Allrun.pre"):
+        p = os.path.join(src, item)
+        files = [p] if os.path.isfile(p) else sorted(
+            os.path.join(d, f) for d, _, fs in os.walk(p) for f in fs)
+        for f in files:
+            text = open(f, errors="replace").read()
+            if item != "Allrun.pre":
+                text = re.sub(r"/\*.*?\*/", "", re.sub(r"//[^\n]*", "", text), flags=re.S)
+            h.update(os.path.relpath(f, src).encode())
+            h.update(" ".join(text.split()).encode())
+    return h.hexdigest()
+
+
 def run_variant(tutorial, case, settings, dict_entries=(), np_ranks=1, force=False,
                 timeout=None, application="ggemCapsuleFoam"):
     """Run <tutorial> in <case> with <settings> (text of parameters.override).
@@ -40,7 +61,7 @@ def run_variant(tutorial, case, settings, dict_entries=(), np_ranks=1, force=Fal
     solver), rc, maxRSS (kB, of the solver), and the case path.
     """
     record_path = os.path.join(case, "benchmark.json")
-    key = {"tutorial": tutorial, "settings": settings,
+    key = {"tutorial": tutorial, "inputs": tutorial_digest(tutorial), "settings": settings,
            "dict_entries": [list(e) for e in dict_entries], "np": np_ranks}
     if not force and os.path.exists(record_path):
         rec = json.load(open(record_path))
