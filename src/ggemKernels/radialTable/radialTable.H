@@ -27,9 +27,9 @@ Description
     with L_k the cubic Lagrange basis on the nodes -1, 0, 1, 2.  The error
     is about h^4 max|f''''|/24; the node below r = 0 is f(h) (f is even).
 
-    Used for the radial functions of the GGEM local kernel, whose direct
-    evaluation (two erf and two exp per pair) was most of the cost of the
-    local sum (screenedStokeslet).
+    Used for the radial functions of the GGEM local kernel in place of two
+    erf and two exp per pair (screenedStokeslet): the local sum's cost per
+    pair fell from about 42 to 34 ns (benchmarks/scaling, N = 32).
 
     Plain numerical kernel: no mesh.
 

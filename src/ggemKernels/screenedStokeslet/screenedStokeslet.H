@@ -55,8 +55,8 @@ Description
 
     The local velocity of the sums (localVelocity) takes the two radial
     functions of G_l from cubic tables (radialTable, node spacing
-    1/(512 xi): relative error below 1e-11, unit-tested), a quarter of the
-    cost of the direct erf and exp; local() is the direct evaluation.
+    1/(512 xi): relative error below 1e-11, unit-tested) instead of two erf
+    and two exp per pair; local() is the direct evaluation.
 
     Plain numerical kernel: OpenFOAM vector types only, no mesh.
 
