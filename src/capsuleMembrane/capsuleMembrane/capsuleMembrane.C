@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "capsuleMembrane.H"
+#include "capsuleMembraneGrid.H"
 
 #include <map>
 
@@ -18,59 +19,8 @@ License
 
 namespace
 {
-    using Foam::scalar;
-    using Foam::symmTensor;
-    using Foam::vector;
-
-    // T = t11 a1 a1 + t12 (a1 a2 + a2 a1) + t22 a2 a2
-    symmTensor tangentialTensor
-    (
-        const scalar t11,
-        const scalar t12,
-        const scalar t22,
-        const vector& a1,
-        const vector& a2
-    )
-    {
-        return symmTensor
-        (
-            t11*a1.x()*a1.x() + 2*t12*a1.x()*a2.x() + t22*a2.x()*a2.x(),
-            t11*a1.x()*a1.y() + t12*(a1.x()*a2.y() + a2.x()*a1.y()) + t22*a2.x()*a2.y(),
-            t11*a1.x()*a1.z() + t12*(a1.x()*a2.z() + a2.x()*a1.z()) + t22*a2.x()*a2.z(),
-            t11*a1.y()*a1.y() + 2*t12*a1.y()*a2.y() + t22*a2.y()*a2.y(),
-            t11*a1.y()*a1.z() + t12*(a1.y()*a2.z() + a2.y()*a1.z()) + t22*a2.y()*a2.z(),
-            t11*a1.z()*a1.z() + 2*t12*a1.z()*a2.z() + t22*a2.z()*a2.z()
-        );
-    }
-
-    // Store / load component k of a symmTensor field in a batch of grids
-    void putSymm(double* S, const int np, const int p, const symmTensor& T)
-    {
-        for (int k = 0; k < 6; ++k)
-        {
-            S[k*np + p] = T[k];
-        }
-    }
-
-    symmTensor getSymm(const double* S, const int np, const int p)
-    {
-        return symmTensor
-        (
-            S[p], S[np + p], S[2*np + p], S[3*np + p], S[4*np + p], S[5*np + p]
-        );
-    }
-
-    vector getVector(const double* V, const int np, const int p)
-    {
-        return vector(V[p], V[np + p], V[2*np + p]);
-    }
-
-    void putVector(double* V, const int np, const int p, const vector& v)
-    {
-        V[p] = v.x();
-        V[np + p] = v.y();
-        V[2*np + p] = v.z();
-    }
+    using Foam::membraneGrid::getVector;
+    using Foam::membraneGrid::putVector;
 }
 
 
@@ -329,6 +279,7 @@ void Foam::capsuleMembrane::setCoefficients(const std::vector<double>& c)
             << "), got " << c.size() << exit(FatalError);
     }
     coeffs_ = c;
+    clearGeometry();
 }
 
 
@@ -369,6 +320,7 @@ void Foam::capsuleMembrane::setPoints(const pointField& x)
     {
         sphericalHarmonicTransform::filter(coeffs_.data(), N_, filter_, 3);
     }
+    clearGeometry();
 }
 
 
@@ -386,199 +338,6 @@ void Foam::capsuleMembrane::setFilter(const scalar strength, const label order)
     else
     {
         filter_.clear();
-    }
-}
-
-
-void Foam::capsuleMembrane::computeForces
-(
-    const bool elastic,
-    const bool bending
-)
-{
-    const sphericalHarmonicTransform& F = *fine_;
-    const int np = F.nPoints();
-    const int nc = M_*M_;
-
-    const surfaceGeometry geo(F, coeffs_.data(), N_, true);
-
-    const bool withBending = bending && EB_ > 0;
-    const int nS = withBending ? 12 : 6;
-
-    // Cartesian tension (fields 0-5) and bending moment (6-11) tensors
-    std::vector<double> S(nS*np), Sc(nS*nc), ST(nS*np), SP(nS*np);
-
-    diag_ = diagnostics();
-    diag_.maxTension = -GREAT;
-    diag_.minTension = GREAT;
-    diag_.maxDilation = -GREAT;
-    diag_.minDilation = GREAT;
-
-    fields_.force.resize(np);
-    fields_.T1.resize(np);
-    fields_.T2.resize(np);
-    fields_.dilation.resize(np);
-    fields_.meanCurvature.resize(np);
-
-    for (int p = 0; p < np; ++p)
-    {
-        const surfaceGeometry::point& g = geo[p];
-        const referencePoint& r = ref_[p];
-
-        // Invariants and the Cauchy tension of eq. (9)
-        const scalar I1 = r.Gu11*g.g11 + 2*r.Gu12*g.g12 + r.Gu22*g.g22 - 2;
-        const scalar I2 = g.det/r.det - 1;
-
-        scalar c1 = 0, c2 = 0;
-        if (elastic)
-        {
-            law_->tension(I1, I2, c1, c2);
-        }
-        const scalar t11 = c1*r.Gu11 + c2*g.gu11;
-        const scalar t12 = c1*r.Gu12 + c2*g.gu12;
-        const scalar t22 = c1*r.Gu22 + c2*g.gu22;
-
-        const symmTensor T(tangentialTensor(t11, t12, t22, g.a1, g.a2));
-        putSymm(S.data(), np, p, T);
-
-        // Principal tensions: eigenvalues of T in an orthonormal tangent
-        // frame (e1, e2), free of cancellation when they are equal
-        const vector e1 = g.a1/mag(g.a1);
-        const vector e2 = g.n ^ e1;
-        const scalar T11 = e1 & (T & e1);
-        const scalar T12 = e1 & (T & e2);
-        const scalar T22 = e2 & (T & e2);
-        const scalar halfTr = 0.5*(T11 + T22);
-        const scalar disc = std::sqrt(0.25*sqr(T11 - T22) + sqr(T12));
-
-        fields_.T1[p] = halfTr + disc;
-        fields_.T2[p] = halfTr - disc;
-        fields_.dilation[p] = std::sqrt(I2 + 1);
-        fields_.meanCurvature[p] = g.meanCurvature();
-
-        diag_.maxTension = max(diag_.maxTension, fields_.T1[p]);
-        diag_.minTension = min(diag_.minTension, fields_.T2[p]);
-        diag_.maxDilation = max(diag_.maxDilation, fields_.dilation[p]);
-        diag_.minDilation = min(diag_.minDilation, fields_.dilation[p]);
-
-        if (withBending)
-        {
-            // M^a_b = -E_B (b^a_b - B^a_b), raised with the current metric
-            const scalar M11 = -EB_*(g.bMixed(1, 1) - r.B11);
-            const scalar M12 = -EB_*(g.bMixed(1, 2) - r.B12);
-            const scalar M21 = -EB_*(g.bMixed(2, 1) - r.B21);
-            const scalar M22 = -EB_*(g.bMixed(2, 2) - r.B22);
-
-            const scalar Mu11 = M11*g.gu11 + M12*g.gu12;
-            const scalar Mu12 = M11*g.gu12 + M12*g.gu22;
-            const scalar Mu21 = M21*g.gu11 + M22*g.gu12;
-            const scalar Mu22 = M21*g.gu12 + M22*g.gu22;
-
-            putSymm
-            (
-                S.data() + 6*np, np, p,
-                tangentialTensor(Mu11, 0.5*(Mu12 + Mu21), Mu22, g.a1, g.a2)
-            );
-        }
-    }
-
-    // Surface divergences: a^1 . d/dtheta + a^2 . d/dphi
-    F.analyse(S.data(), Sc.data(), nS);
-    sphericalHarmonicTransform::derivatives d;
-    d.fT = ST.data();
-    d.fP = SP.data();
-    F.synthesise(Sc.data(), d, nS);
-
-    std::vector<vector> force(np);
-    std::vector<double> Q;
-    if (withBending)
-    {
-        Q.resize(3*np);
-    }
-
-    for (int p = 0; p < np; ++p)
-    {
-        const surfaceGeometry::point& g = geo[p];
-
-        force[p] =
-            (g.c1 & getSymm(ST.data(), np, p))
-          + (g.c2 & getSymm(SP.data(), np, p));
-
-        if (withBending)
-        {
-            // Transverse shear q = P . div_s(M), eq. (10)
-            const vector divM =
-                (g.c1 & getSymm(ST.data() + 6*np, np, p))
-              + (g.c2 & getSymm(SP.data() + 6*np, np, p));
-            putVector(Q.data(), np, p, divM - (divM & g.n)*g.n);
-        }
-    }
-
-    if (withBending)
-    {
-        std::vector<double> Qc(3*nc), QT(3*np), QP(3*np);
-        F.analyse(Q.data(), Qc.data(), 3);
-        sphericalHarmonicTransform::derivatives dq;
-        dq.fT = QT.data();
-        dq.fP = QP.data();
-        F.synthesise(Qc.data(), dq, 3);
-
-        for (int p = 0; p < np; ++p)
-        {
-            const surfaceGeometry::point& g = geo[p];
-            const vector q = getVector(Q.data(), np, p);
-
-            // div_s(q n) = (div_s q) n + Q^l d_l n, d_l n = -b^m_l a_m
-            const scalar divq =
-                (g.c1 & getVector(QT.data(), np, p))
-              + (g.c2 & getVector(QP.data(), np, p));
-            const vector dn1 = -(g.bMixed(1, 1)*g.a1 + g.bMixed(2, 1)*g.a2);
-            const vector dn2 = -(g.bMixed(1, 2)*g.a1 + g.bMixed(2, 2)*g.a2);
-
-            force[p] += divq*g.n + (g.c1 & q)*dn1 + (g.c2 & q)*dn2;
-        }
-    }
-
-    // Truncate F J to degree < N and evaluate it at the membrane points
-    std::vector<double> G(3*np), Gc(3*nc);
-    for (int p = 0; p < np; ++p)
-    {
-        fields_.force[p] = force[p];
-        putVector(G.data(), np, p, force[p]*geo[p].J);
-    }
-    F.analyse(G.data(), Gc.data(), 3);
-
-    std::vector<double> Gn(3*N_*N_);
-    for (int f = 0; f < 3; ++f)
-    {
-        std::copy
-        (
-            Gc.begin() + f*nc,
-            Gc.begin() + f*nc + N_*N_,
-            Gn.begin() + f*N_*N_
-        );
-    }
-
-    const sphericalHarmonicTransform& C = *coarse_;
-    const int npc = C.nPoints();
-    std::vector<double> Gp(3*npc);
-    C.synthesise(Gn.data(), Gp.data(), 3);
-
-    const surfaceGeometry coarseGeo(C, coeffs_.data(), N_, false);
-
-    pointForces_.setSize(npc);
-    forceDensity_.setSize(npc);
-    for (int i = 0; i < C.nLat(); ++i)
-    {
-        const scalar w = C.weight(i);
-        for (int j = 0; j < C.nLon(); ++j)
-        {
-            const int p = i*C.nLon() + j;
-            const vector FJ = getVector(Gp.data(), npc, p);
-            pointForces_[p] = w*FJ;
-            forceDensity_[p] = FJ/coarseGeo[p].J;
-            diag_.maxForceDensity = max(diag_.maxForceDensity, mag(forceDensity_[p]));
-        }
     }
 }
 
@@ -610,26 +369,42 @@ Foam::tmp<Foam::vectorField> Foam::capsuleMembrane::filtered
 }
 
 
-Foam::scalar Foam::capsuleMembrane::strainEnergy() const
-{
-    const surfaceGeometry geo(*fine_, coeffs_.data(), N_, false);
-
-    scalar E = 0;
-    for (label p = 0; p < geo.size(); ++p)
-    {
-        const surfaceGeometry::point& g = geo[p];
-        const referencePoint& r = ref_[p];
-        const scalar I1 = r.Gu11*g.g11 + 2*r.Gu12*g.g12 + r.Gu22*g.g22 - 2;
-        const scalar I2 = g.det/r.det - 1;
-        E += (g.w/g.J)*r.J*law_->W(I1, I2);
-    }
-    return E;
-}
-
-
 Foam::surfaceGeometry Foam::capsuleMembrane::geometry(const bool curvature) const
 {
     return surfaceGeometry(*fine_, coeffs_.data(), N_, curvature);
+}
+
+
+const Foam::surfaceGeometry& Foam::capsuleMembrane::coarseGeometry() const
+{
+    if (!coarseGeometry_)
+    {
+        coarseGeometry_.reset
+        (
+            new surfaceGeometry(*coarse_, coeffs_.data(), N_, false)
+        );
+    }
+    return *coarseGeometry_;
+}
+
+
+const Foam::surfaceGeometry& Foam::capsuleMembrane::fineGeometry() const
+{
+    if (!fineGeometry_)
+    {
+        fineGeometry_.reset
+        (
+            new surfaceGeometry(*fine_, coeffs_.data(), N_, false)
+        );
+    }
+    return *fineGeometry_;
+}
+
+
+void Foam::capsuleMembrane::clearGeometry()
+{
+    coarseGeometry_.reset();
+    fineGeometry_.reset();
 }
 
 

@@ -64,6 +64,7 @@ Usage
 
 SourceFiles
     capsuleMembrane.C
+    capsuleMembraneForces.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -158,6 +159,11 @@ private:
         diagnostics diag_;
         surfaceFields fields_;
 
+        //- Geometry of the current coefficients on the coarse and the fine
+        //  grid (no curvature), built at the first use after a change
+        mutable std::unique_ptr<surfaceGeometry> coarseGeometry_;
+        mutable std::unique_ptr<surfaceGeometry> fineGeometry_;
+
 
     // Private Member Functions
 
@@ -178,6 +184,9 @@ private:
 
         //- Check N, M
         void checkDegrees() const;
+
+        //- Drop the cached geometry (the coefficients changed)
+        void clearGeometry();
 
 
 public:
@@ -322,6 +331,14 @@ public:
 
             //- Geometry of the current surface on the fine grid
             surfaceGeometry geometry(const bool curvature = false) const;
+
+            //- Geometry (no curvature) at the membrane points, cached
+            //  until the coefficients change
+            const surfaceGeometry& coarseGeometry() const;
+
+            //- Geometry (no curvature) on the fine grid, cached until the
+            //  coefficients change
+            const surfaceGeometry& fineGeometry() const;
 
             scalar referenceArea() const
             {
