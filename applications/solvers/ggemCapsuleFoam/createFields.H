@@ -59,23 +59,13 @@ scalar pRefValue = 0.0;
 setRefCell(p, stokes.dict(), pRefCell, pRefValue);
 mesh.setFluxRequired(p.name());
 
-// The capsules, when the case has constant/capsuleProperties
-autoPtr<capsuleCloud> capsules;
-if (capsuleCloud::present(mesh))
-{
-    capsules.reset(new capsuleCloud(U, nu));
-}
-
-// The solution of the last time step, written if the next goes unstable
-volVectorField Ulast
-(
-    IOobject("Ulast", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
-    U
-);
-volScalarField plast
-(
-    IOobject("plast", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
-    p
-);
+// The capsules, when the case has an active constant/capsuleProperties
+autoPtr<capsuleCloud> capsules(capsuleCloud::New(U, nu));
 
 #include "createFvOptions.H"
+
+// The capsules' forcing must reach the momentum equation
+if (capsules)
+{
+    capsules->checkForcing();
+}

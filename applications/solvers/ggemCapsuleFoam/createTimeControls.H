@@ -14,3 +14,7 @@ if (adjustTimeStep && (stabilityFraction <= 0 || stabilityFraction > 2 || maxDel
         << " got " << stabilityFraction << " and " << maxDeltaT
         << exit(FatalIOError);
 }
+
+// The length of the next time step (setDeltaT.H), by which the global
+// solve also extrapolates its starting guess
+scalar deltaTNext = runTime.deltaTValue();

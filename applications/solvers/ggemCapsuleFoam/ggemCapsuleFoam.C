@@ -38,6 +38,13 @@ Description
       5. the global forcing rho_g and the boundary corrections;
       6. repeat.
 
+    The time loop enters this cycle at step 3: each pass takes the state
+    at one time, whose velocity is known, to the next time, and computes
+    that state's shape, forces, flow and velocity, so that the function
+    objects (the capsules' time series, the membranes for ParaView) and the
+    writes see the state of each time complete.  A restart reads the flow
+    written with the state.
+
     Without capsules (no constant/capsuleProperties) the solver computes the
     steady background flow and stops when it has converged.
 
@@ -67,82 +74,78 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
-
-    // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-    if (capsules)
-    {
-        // Steps 4 and 5 for the initial shapes
-        capsules->computeForces();
-        capsules->updateGlobalForcing();
-    }
-
     #include "createTimeControls.H"
     #include "createProgress.H"
 
-    Info<< "\nStarting time loop\n" << endl;
+    // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
-    while (runTime.run())
+    if (!capsules || !capsules->moving())
     {
+        #include "steadyFlow.H"
+    }
+    else
+    {
+        // The state at the start time: steps 4, 5, 1 and 2
+        capsules->computeForces();
+        capsules->updateGlobalForcing();
+        capsules->computeLocalVelocity();
         #include "setDeltaT.H"
-
-        ++runTime;
-        #include "setLogPrecision.H"
-
-        Info<< "Time = " << runTime.timeName() << nl << endl;
-
-        // The last good global solution, for a graceful stop
-        if (capsules && capsules->moving())
-        {
-            Ulast = U;
-            plast = p;
-        }
-
-        // 2. The global Stokes problem (none for unbounded flow)
-        if (!capsules || !capsules->freeSpace())
+        if (!capsules->freeSpace() && !capsules->restarted())
         {
             #include "globalSolve.H"
         }
+        capsules->addGlobalVelocity();
 
-        if (capsules && capsules->moving())
+        // The function objects see the start state too (Time::run() calls
+        // them first after a step)
+        runTime.functionObjects().execute();
+
+        Info<< "\nStarting time loop\n" << endl;
+
+        while (runTime.run())
         {
-            // 1, 3. Membrane velocity u_l + u_g, move the points
-            capsules->move(U);
+            runTime.setDeltaT(deltaTNext, false);
+            ++runTime;
+            #include "setLogPrecision.H"
 
-            // 4. Force density of the membranes
+            Info<< "Time = " << runTime.timeName() << nl << endl;
+
+            // 3. Move the membrane points by u = u_l + u_g
+            capsules->move();
+
+            // 4. The force density of the membranes
             capsules->computeForces();
-
-            const string problem(capsules->instability());
-            if (!problem.empty())
             {
-                #include "stopUnstable.H"
+                const string problem(capsules->instability());
+                if (!problem.empty())
+                {
+                    #include "stopUnstable.H"
+                }
             }
 
-            // 5. Global forcing and boundary corrections
+            // 5. The global forcing and the boundary corrections
             capsules->updateGlobalForcing();
 
+            // 6. Repeat, for the new state:
+            // 1. the local velocity u_l at the membrane points
+            capsules->computeLocalVelocity();
+
+            // 2. the global Stokes problem (none for unbounded flow),
+            //    warm-started for the length of the next step, and its
+            //    velocity u_g at the membrane points
+            #include "setDeltaT.H"
+            if (!capsules->freeSpace())
+            {
+                #include "globalSolve.H"
+            }
+            capsules->addGlobalVelocity();
+
             capsules->reportTimings(stokes.lastSolveTime());
-        }
-        else if (stokes.converged())
-        {
-            // Nothing moves: the steady solution is reached
-            runTime.writeAndEnd();
-        }
 
-        runTime.write();
+            runTime.write();
 
-        #include "reportProgress.H"
-    }
-
-    // The time series' row of the end state: its velocity needs the
-    // global solution for the last forcing (the restart files are written)
-    if (capsules && capsules->moving())
-    {
-        if (!capsules->freeSpace())
-        {
-            #include "globalSolve.H"
+            #include "reportProgress.H"
         }
-        capsules->writeFinalState(U);
     }
 
     Info<< "End\n" << endl;

@@ -1,8 +1,8 @@
 // Paper step 2: the global Stokes problem, forced by rho_g (fvOptions) with
 // the boundary values u_g = u_wall - u_local, warm-started from the last
-// solution and iterated until the residuals meet fvSolution's tolerances
-
-stokes.start();
+// solution (extrapolated by the step to the next state) and iterated until
+// the velocity meets SIMPLE/tolerance
+stokes.start(deltaTNext);
 
 while (stokes.loop())
 {

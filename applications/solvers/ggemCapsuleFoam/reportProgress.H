@@ -1,6 +1,10 @@
 {
     const scalar elapsed = progressClock.elapsed();
-    if (elapsed - lastProgress >= progressInterval || !runTime.run())
+    // The last step (not runTime.run(): it would call the function objects)
+    const bool lastStep =
+        runTime.value()
+     >= runTime.endTime().value() - 0.5*runTime.deltaTValue();
+    if (elapsed - lastProgress >= progressInterval || lastStep)
     {
         lastProgress = elapsed;
         const scalar done =

@@ -1,9 +1,16 @@
-// The time step of the next step from the membranes' current stability
-// estimate (their shapes change it), shortened to land on the next write
-// time.  The write times are taken as multiples of writeInterval from
-// t = 0, not from the start time as OpenFOAM's own adjustment does, so
-// that a restarted run takes the same steps to the last bit.
-if (adjustTimeStep && capsules && capsules->moving())
+// The length deltaTNext of the next step from the membranes' current
+// stability estimate (their shapes change it), shortened to land on the
+// next write time; the global solve extrapolates its starting guess by it,
+// and the next pass sets it.  The write times are taken as multiples of
+// writeInterval from t = 0, not from the start time as OpenFOAM's own
+// adjustment does, so that a restarted run takes the same steps to the
+// last bit.  After the last step there is no next one: deltaT is kept.
+deltaTNext = runTime.deltaTValue();
+if
+(
+    adjustTimeStep
+ && runTime.value() < runTime.endTime().value() - 0.5*runTime.deltaTValue()
+)
 {
     const scalar dtStable = capsules->stableTimeStep();
     scalar dt =
@@ -29,7 +36,7 @@ if (adjustTimeStep && capsules && capsules->moving())
         dt = toWrite/max(nSteps, scalar(1));
     }
 
-    runTime.setDeltaT(dt, false);
-    Info<< "deltaT = " << runTime.deltaTValue() << " (stability estimate "
+    deltaTNext = dt;
+    Info<< "deltaT = " << deltaTNext << " (stability estimate "
         << dtStable << ")" << endl;
 }

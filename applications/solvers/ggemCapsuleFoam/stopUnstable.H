@@ -1,15 +1,20 @@
 // The step made the membranes unstable: write the state of the previous
-// time step (the last good one) in its time directory and stop with the
-// diagnostic, rather than go on into NaN
+// time step (the last good one: its shape, forces and flow, which this
+// pass had not yet replaced) in its time directory, with the membranes of
+// the function objects, and stop with the diagnostic rather than go on
+// into NaN
 {
     const scalar failedTime = runTime.value();
 
     capsules->restoreLastGood();
-    U = Ulast;
-    p = plast;
 
-    runTime.setTime(runTime.value() - runTime.deltaTValue(), runTime.timeIndex() - 1);
+    runTime.setTime
+    (
+        runTime.value() - runTime.deltaTValue(),
+        runTime.timeIndex() - 1
+    );
     runTime.writeNow();
+    runTime.functionObjects().execute();
 
     FatalErrorInFunction
         << "the run went unstable at time " << failedTime << ": "

@@ -129,7 +129,7 @@ void Foam::ggemVelocityFvPatchVectorField::updateCoeffs()
     const capsuleCloud* cloud = capsuleCloud::find(this->db());
     if (cloud)
     {
-        operator==(uWall() - cloud->wallCorrection(patch()));
+        operator==(uWall() - cloud->coupling().wallCorrection(patch()));
     }
     else
     {

@@ -68,6 +68,7 @@ SourceFiles
 
 #include "fixedValueFvPatchFields.H"
 #include "PatchFunction1.H"
+#include "ggemCorrectedBoundary.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -80,7 +81,8 @@ namespace Foam
 
 class ggemVelocityFvPatchVectorField
 :
-    public fixedValueFvPatchVectorField
+    public fixedValueFvPatchVectorField,
+    public ggemCorrectedBoundary
 {
     // Private Data
 

@@ -15,37 +15,30 @@ Group
     grpCapsuleCloud
 
 Description
-    The capsules of a case and their coupling to the flow by the General
-    Geometry Ewald-like Method (paper section 2.1 and the algorithm of 2.2).
+    The capsules of a case and the algorithm of one time step (paper
+    section 2.2), which the solver calls in the paper's order:
 
-    Each membrane point x_i carries the point force f_i it exerts on the
-    fluid.  The velocity is u = u_l + u_g:
-
-    - local part, analytic: u_l(x) = sum_i G_l(x - x_i).f_i with the
-      regularised screened Stokeslet (screenedStokeslet), summed over the
-      points within the cut-off by a cell list, periodic images included;
-    - global part, on the mesh: the Stokes flow forced by
-      rho_g(x) = sum_i f_i g(x - x_i) at the cell centres (capsuleForce
-      fvOption), with the boundary values u_g = u_wall - u_l at the walls
-      and inlets (ggemVelocity boundary condition), interpolated to the
-      membrane points (cellPoint).
-
-    The cloud is registered on the mesh as "capsules"; the fvOption and the
-    boundary condition find it there.  All processors hold all capsules; a
-    membrane point's global velocity comes from the processor whose cell
-    holds it.
-
-    Steps (the solver calls them in this order):
+      computeLocalVelocity()   1. u_l at the membrane points
+      (the global Stokes solve, by the solver)
+      addGlobalVelocity()      2. + u_g interpolated at the points
+      move()                   3. the points by the time step
       computeForces()          4. force density of each membrane
       updateGlobalForcing()    5. rho_g and the wall corrections
-      (global Stokes solve)    2.
-      move(U)                  1, 3. u_l + interpolated u_g, time step
+
+    Its parts: capsuleCloudSettings (the dictionary), capsule (membrane and
+    integration state), membraneTimeScheme (run-time selected), ggemCoupling
+    (sources, spreading, the local operator, wall corrections,
+    interpolation).  docs/architecture.md shows how data flows through a
+    step.
+
+    The cloud is registered on the mesh as "capsules"; the capsuleForce
+    fvOption, the ggemVelocity boundary condition and the function objects
+    (capsuleTimeSeries, capsuleVTK) find it there.  All processors hold all
+    capsules.
 
     State (membrane coefficients, previous velocity) is written to
     <time>/uniform/capsules through a temporary file and a rename; a run
     starting from a time with that file continues the same trajectory.
-    Output: VTK/capsule<i>.vtp.series with one .vtp per write time, and
-    postProcessing/capsules/<startTime>/<name>.dat with one row per step.
 
 Usage
     constant/capsuleProperties:
@@ -56,6 +49,7 @@ Usage
         alpha           2;      // screening parameter [1/length]
         xi              6;      // regularisation, xi > alpha (width 1/xi)
         cutoff          4;      // cut-off radius in units of 1/alpha
+        localOperator   extrapolatedRegularisedSum;  // (docs/coupling.md)
     }
     timeScheme          AB2;    // Euler | AB2 (second order)
     velocityScale       1;      // U of Ca = eta U/Es (gammaDot a, Ubar)
@@ -109,16 +103,13 @@ SourceFiles
 #include "regIOobject.H"
 #include "volFields.H"
 #include "IOdictionary.H"
-#include "OFstream.H"
 #include "PtrList.H"
-#include "clockValue.H"
 
-#include "capsuleMembrane.H"
-#include "membraneVTKWriter.H"
-#include "screenedStokeslet.H"
-#include "localOperator.H"
-#include "pointBins.H"
-#include "periodicLattice.H"
+#include "capsule.H"
+#include "capsuleCloudSettings.H"
+#include "membraneTimeScheme.H"
+#include "ggemCoupling.H"
+#include "stepTimings.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -133,179 +124,48 @@ class capsuleCloud
 :
     public regIOobject
 {
-public:
-
-    //- Time integration of the membrane points
-    enum class timeSchemeType
-    {
-        Euler,      //!< x1 = x0 + dt u0
-        AB2         //!< x1 = x0 + dt (3 u0 - u-1)/2, Euler at the start
-    };
-
-    //- One capsule: its membrane and the state of its time integration
-    struct capsule
-    {
-        word name;
-        autoPtr<capsuleMembrane> membrane;
-        vectorField velocity0;          //!< velocity of the last step
-        bool hasVelocity0 = false;
-        scalar targetVolume = 0;        //!< volume kept by the correction
-        scalar volumeCorrected = 0;     //!< sum of the corrections / V0
-        scalar volumeFlux = 0;          //!< flux removed in the last step / V0
-        vector periodShift = Zero;      //!< sum of the periodic wraps
-        std::vector<double> lastGood;   //!< coefficients before the step
-        vectorField lastGoodVelocity0;
-        bool lastGoodHasVelocity0 = false;
-        autoPtr<OFstream> series;       //!< time series (master only)
-        autoPtr<membraneVTKWriter> vtk; //!< VTK series (master only)
-    };
-
-    //- Wall-clock seconds spent in each part (accumulated)
-    struct timings
-    {
-        scalar membrane = 0;    //!< force density of the membranes
-        scalar local = 0;       //!< local sums at the membrane points
-        scalar spreading = 0;   //!< rho_g at the cell centres
-        scalar wall = 0;        //!< u_l at the boundary faces
-        scalar interpolation = 0;   //!< u_g at the membrane points
-        scalar output = 0;      //!< time series, VTK, state
-    };
-
-
-private:
-
     // Private Data
 
-        //- The velocity field (the global part)
+        //- The velocity field (the global part) and its mesh
         const volVectorField& U_;
-
-        //- The mesh
         const fvMesh& mesh_;
 
         //- constant/capsuleProperties
-        IOdictionary dict_;
+        autoPtr<IOdictionary> dict_;
 
         //- Viscosity (eta; unit density)
         scalar eta_;
 
-        //- GGEM kernels
-        autoPtr<screenedStokeslet> kernel_;
+        //- The settings of the dictionary
+        capsuleCloudSettings settings_;
 
-        //- The local velocity at each membrane's own points
-        autoPtr<localOperator> localOperator_;
-
-        //- Periodic translations of the mesh
-        periodicLattice lattice_;
-
-        //- Time integration
-        timeSchemeType scheme_;
-
-        //- Plane of the Taylor parameter
-        vector flowDir_, gradDir_;
-
-        //- Physical units of the output (optional SI dictionary): metres per
-        //  length unit, seconds per time unit, pascals per unit of force
-        //  density, newtons per metre per unit of tension
-        bool SI_;
-        scalar lengthSI_, timeSI_, stressSI_, tensionSI_;
-
-        //- Unbounded flow without mesh: u = L.x + sum_i G_xi(x - x_i).f_i
-        //  (the GGEM split of the regularised Stokeslet undone), with the
-        //  imposed velocity gradient L
-        bool freeSpace_;
-        tensor backgroundGradient_;
-
-        //- Write U + u_l at write times
-        bool writeTotalVelocity_;
-
-        //- Bound of the local area ratio beyond which a membrane is unstable
-        scalar maxDilation_;
-
-        //- Volume conservation of the membranes
-        enum class volumeCorrectionType
-        {
-            none,       //!< the velocity as computed
-            flux,       //!< remove the mean normal velocity (zero flux)
-            volume      //!< also restore the initial volume (Zhao et al.)
-        };
-        volumeCorrectionType volumeCorrection_;
+        //- Time spent per part (output included), and at the last report
+        mutable stepTimings timings_;
+        stepTimings reported_;
 
         //- The capsules
         PtrList<capsule> capsules_;
 
-        //- Fixed point forces (validation: a regularised Stokeslet)
-        pointField fixedPoints_;
-        vectorField fixedForces_;
+        //- Time integration of the membrane points
+        autoPtr<membraneTimeScheme> timeScheme_;
 
-        //- Sources: membrane points and their periodic images, point forces
-        pointField sources_;
-        vectorField sourceForces_;
-        autoPtr<pointBins> sourceBins_;
-        boundBox sourceBounds_;
+        //- The coupling to the flow
+        ggemCoupling coupling_;
 
-        //- Cell centres in bins (the mesh does not move)
-        autoPtr<pointBins> cellBins_;
-
-        //- Global forcing rho_g at the cell centres
-        volVectorField rhoGlobal_;
-
-        //- Wall corrections u_l at the face centres, per patch (lazy)
-        mutable PtrList<vectorField> wallCorrection_;
-        mutable PtrList<pointBins> faceBins_;
-        mutable bool wallCorrectionValid_;
-
-        //- Time spent per part
-        mutable timings timings_;
+        //- u_l at each capsule's points (step 1), until u_g joins it
+        PtrList<vectorField> localVelocity_;
 
         //- Time step index of the last move
         label stepIndex_;
 
+        //- The state was read at the start time (a restart)
+        bool restarted_;
+
 
     // Private Member Functions
 
-        //- Read the settings and build the capsules (or read their state)
-        void readSettings();
-
-        //- Build one capsule from its dictionary (Ca, CB converted)
-        autoPtr<capsuleMembrane> newMembrane
-        (
-            const word& name,
-            const dictionary& capsuleDict
-        ) const;
-
         //- Read the state written at the start time, if any
         bool readState();
-
-        //- Open the time series and VTK writers (master)
-        void openOutput();
-
-        //- Write one row of each capsule's time series
-        void writeTimeSeries
-        (
-            const scalar time,
-            const PtrList<vectorField>& velocities
-        );
-
-        //- u_l at the faces of every ggemVelocity patch; in a closed
-        //  domain (every boundary of U fixes the value) balanced so that
-        //  its net flux vanishes, as it does exactly
-        void computeWallCorrections() const;
-
-        //- Velocity u_l + u_g at the points of every capsule
-        PtrList<vectorField> membraneVelocities(const volVectorField& U) const;
-
-        //- membraneVelocities with the volume correction of the velocity
-        //  (sets each capsule's volumeFlux)
-        PtrList<vectorField> correctedVelocities(const volVectorField& U);
-
-        //- Sum of G_l(x - x_i).f_i over the sources near x
-        vector localVelocityAt(const point& x) const;
-
-        //- Indices of the points that no processor's cells hold
-        labelList pointsOutside(const UList<point>& x) const;
-
-        //- The points moved by whole periods into the periodic domain
-        tmp<pointField> wrapped(const UList<point>& x) const;
 
         //- Fatal errors for a set-up that cannot run (before any output)
         void checkSetup() const;
@@ -319,12 +179,28 @@ public:
 
     // Constructors
 
-        //- Construct from the velocity and the viscosity; reads
-        //  constant/capsuleProperties and the state at the start time
-        capsuleCloud(const volVectorField& U, const dimensionedScalar& nu);
+        //- Construct from the velocity, the viscosity and the dictionary;
+        //  reads the state at the start time
+        capsuleCloud
+        (
+            const volVectorField& U,
+            const dimensionedScalar& nu,
+            autoPtr<IOdictionary>&& dict
+        );
 
         //- No copy construct
         capsuleCloud(const capsuleCloud&) = delete;
+
+
+    // Selectors
+
+        //- The cloud of a case with an active constant/capsuleProperties,
+        //  else nullptr
+        static autoPtr<capsuleCloud> New
+        (
+            const volVectorField& U,
+            const dimensionedScalar& nu
+        );
 
 
     //- Destructor
@@ -336,19 +212,32 @@ public:
         //- The cloud registered on a mesh, or nullptr
         static const capsuleCloud* find(const objectRegistry& obr);
 
-        //- Whether a case has capsules (constant/capsuleProperties exists
-        //  and is active)
-        static bool present(const fvMesh& mesh);
-
 
     // Member Functions
 
         // Access
 
+            const fvMesh& mesh() const
+            {
+                return mesh_;
+            }
+
+            //- The settings of constant/capsuleProperties
+            const capsuleCloudSettings& settings() const
+            {
+                return settings_;
+            }
+
             //- The capsules
             const PtrList<capsule>& capsules() const
             {
                 return capsules_;
+            }
+
+            //- The coupling to the flow
+            const ggemCoupling& coupling() const
+            {
+                return coupling_;
             }
 
             //- Whether anything moves (capsules, not only fixed forces)
@@ -360,23 +249,30 @@ public:
             //- Unbounded flow without the mesh (no global solve needed)
             bool freeSpace() const
             {
-                return freeSpace_;
+                return coupling_.freeSpace();
             }
 
-            //- The GGEM kernels
-            const screenedStokeslet& kernel() const
+            //- The state was read at the start time: the velocity field
+            //  read with it is the global solution of that state
+            bool restarted() const
             {
-                return *kernel_;
+                return restarted_;
             }
 
-            //- The global forcing rho_g at the cell centres
-            const volVectorField& globalForcing() const
+            //- Viscosity eta
+            scalar viscosity() const
             {
-                return rhoGlobal_;
+                return eta_;
             }
 
-            //- Time spent per part
-            const timings& timing() const
+            //- Time step index of the current state
+            label stepIndex() const
+            {
+                return stepIndex_;
+            }
+
+            //- Time spent per part (summed)
+            const stepTimings& timings() const
             {
                 return timings_;
             }
@@ -384,23 +280,21 @@ public:
 
         // The algorithm
 
+            //- Step 1: the local velocity u_l at the membrane points
+            void computeLocalVelocity();
+
+            //- Step 2, after the global solve: u = u_l + u_g at the
+            //  membrane points, with the volume correction of the velocity
+            void addGlobalVelocity();
+
+            //- Step 3: move the membrane points by the time step
+            void move();
+
             //- Step 4: the force density of every membrane
             void computeForces();
 
             //- Step 5: the sources, rho_g, and clear the wall corrections
             void updateGlobalForcing();
-
-            //- The local velocity u_l at the face centres of a ggemVelocity
-            //  patch (zero beyond the cut-off), cached until the next step 5
-            const vectorField& wallCorrection(const fvPatch& p) const;
-
-            //- Steps 1 and 3: membrane velocity u_l + u_g and the move of
-            //  the membrane points by the time step
-            void move(const volVectorField& U);
-
-            //- The time-series row of the current state (its velocity from
-            //  U), for the end time, which no step starts from
-            void writeFinalState(const volVectorField& U);
 
 
         // Stability
@@ -411,37 +305,26 @@ public:
             //  points outside the mesh
             string instability() const;
 
-            //- Return to the state before the last move (then the solver
-            //  writes it as the last good state)
+            //- Return to the state before the last move, its forces and
+            //  forcing (its velocity is kept: the move did not change it)
             void restoreLastGood();
 
-
-        // Velocities at arbitrary points
-
-            //- u_l at the points
-            tmp<vectorField> localVelocity(const UList<point>& x) const;
-
-            //- u_g interpolated at the points (parallel: each from the
-            //  processor holding it); points outside the mesh give a
-            //  fatal error naming them
-            tmp<vectorField> globalVelocity
-            (
-                const volVectorField& U,
-                const UList<point>& x
-            ) const;
-
-
-        // Diagnostics
-
-            //- Smallest membrane point spacing sqrt(area/points) of any capsule
+            //- Smallest membrane point spacing sqrt(area/points)
             scalar minPointSpacing() const;
 
             //- Estimate of the largest stable time step of the membranes
-        //  (docs/coupling.md)
+            //  (docs/coupling.md)
             scalar stableTimeStep() const;
 
-            //- Print the time spent in each part over the last nSteps
-            void reportTimings(const scalar globalSolveTime) const;
+
+        // Checks
+
+            //- Fatal error if the global forcing reaches no equation (no
+            //  capsuleForce fvOption attached), after fvOptions are built
+            void checkForcing() const;
+
+            //- Print the time spent in each part since the last report
+            void reportTimings(const scalar globalSolveTime);
 
 
         // IO
@@ -449,7 +332,7 @@ public:
             //- Write the state (membrane coefficients, AB2 velocity)
             virtual bool writeData(Ostream& os) const;
 
-            //- Write the state atomically, the VTK files and Utotal
+            //- Write the state atomically, and Utotal if asked
             virtual bool writeObject
             (
                 IOstream::streamFormat fmt,

@@ -17,6 +17,7 @@ Description
 #include "capsuleCloud.H"
 #include "Time.H"
 #include "mathematicalConstants.H"
+#include "ggemCorrectedBoundary.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -44,80 +45,37 @@ namespace
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::tmp<Foam::pointField> Foam::capsuleCloud::wrapped
-(
-    const UList<point>& x
-) const
-{
-    tmp<pointField> txw(new pointField(x));
-    if (lattice_.periods().size())
-    {
-        pointField& xw = txw.ref();
-        forAll(xw, p)
-        {
-            xw[p] += lattice_.wrapShift(xw[p]);
-        }
-    }
-    return txw;
-}
-
-
-Foam::labelList Foam::capsuleCloud::pointsOutside(const UList<point>& x) const
-{
-    // Points found in no processor's cells (after the periodic wrap)
-    const pointField xw(wrapped(x));
-    labelList found(x.size(), 0);
-    forAll(x, p)
-    {
-        if (mesh_.findCell(xw[p]) >= 0)
-        {
-            found[p] = 1;
-        }
-    }
-    Pstream::listCombineGather(found, plusEqOp<label>());
-    Pstream::listCombineScatter(found);
-
-    DynamicList<label> outside;
-    forAll(found, p)
-    {
-        if (!found[p])
-        {
-            outside.append(p);
-        }
-    }
-    return labelList(std::move(outside));
-}
-
-
 void Foam::capsuleCloud::checkSetup() const
 {
-    const fileName dictFile(dict_.objectPath());
-    const dictionary& ggem = dict_.subDict("ggem");
-    const boundBox& domain = lattice_.domain();
+    const fileName dictFile(dict_->objectPath());
+    const dictionary& ggem = dict_->subDict("ggem");
+    const boundBox& domain = coupling_.lattice().domain();
+    const scalar cutoff = coupling_.kernel().cutoff();
+    const scalar alpha = coupling_.kernel().alpha();
 
     // The cut-off must fit in the domain (else alpha is too small)
     const scalar minExtent = cmptMin(domain.span());
-    if (!freeSpace_ && kernel_->cutoff() >= minExtent)
+    if (!freeSpace() && cutoff >= minExtent)
     {
         FatalIOErrorInFunction(ggem)
-            << "ggem/alpha = " << kernel_->alpha() << " is too small: the "
-            << "cut-off radius " << kernel_->cutoff() << " (cutoff/alpha) "
+            << "ggem/alpha = " << alpha << " is too small: the "
+            << "cut-off radius " << cutoff << " (cutoff/alpha) "
             << "spans the domain (smallest extent " << minExtent << "). "
             << "Allowed: alpha > cutoff/" << minExtent << " = "
-            << ggem.getOrDefault<scalar>("cutoff", 4)/minExtent
+            << settings_.cutoffAlpha()/minExtent
             << exit(FatalIOError);
     }
 
     // The mesh must resolve g: alpha h <= 1 (the global part's error is
     // about 0.13 (alpha h)^2: 3% at alpha h = 0.5, docs/coupling.md)
-    if (!freeSpace_)
+    if (!freeSpace())
     {
         const scalar h = gMax(cbrt(mesh_.V().field()));
-        const scalar ah = kernel_->alpha()*h;
+        const scalar ah = alpha*h;
         if (ah > 1)
         {
             FatalIOErrorInFunction(ggem)
-                << "ggem/alpha = " << kernel_->alpha() << " is too large for "
+                << "ggem/alpha = " << alpha << " is too large for "
                 << "the mesh: alpha h = " << ah << " with the largest cell "
                 << "size h = " << h << ". Allowed: alpha <= 1/h = " << 1/h
                 << " (recommended alpha h <= 0.5, alpha <= " << 0.5/h << ")"
@@ -132,7 +90,7 @@ void Foam::capsuleCloud::checkSetup() const
         }
     }
 
-    if (freeSpace_)
+    if (freeSpace())
     {
         return;
     }
@@ -140,20 +98,20 @@ void Foam::capsuleCloud::checkSetup() const
     // Every capsule inside the mesh, clear of the walls
     for (const capsule& c : capsules_)
     {
-        const pointField x(c.membrane->points());
-        const point centre = c.membrane->geometry().centroid();
-        if (pointsOutside(List<point>(1, centre)).size())
+        const pointField x(c.membrane().points());
+        const point centre = c.membrane().fineGeometry().centroid();
+        if (coupling_.pointsOutside(List<point>(1, centre)).size())
         {
-            FatalIOErrorInFunction(dict_)
-                << "capsule " << c.name << ": the centre " << centre
+            FatalIOErrorInFunction(*dict_)
+                << "capsule " << c.name() << ": the centre " << centre
                 << " is outside the mesh (bounds " << domain << ")"
                 << exit(FatalIOError);
         }
-        const labelList out(pointsOutside(x));
+        const labelList out(coupling_.pointsOutside(x));
         if (out.size())
         {
-            FatalIOErrorInFunction(dict_)
-                << "capsule " << c.name << " crosses the boundary of the mesh:"
+            FatalIOErrorInFunction(*dict_)
+                << "capsule " << c.name() << " crosses the boundary of the mesh:"
                 << " " << out.size() << " of its " << x.size()
                 << " membrane points are outside, e.g. " << x[out[0]]
                 << ". Move its centre or reduce its size"
@@ -164,26 +122,25 @@ void Foam::capsuleCloud::checkSetup() const
     // No two capsules overlapping
     forAll(capsules_, i)
     {
-        const surfaceGeometry gi(capsules_[i].membrane->geometry());
-        const boundBox bi(capsules_[i].membrane->points(), false);
+        const surfaceGeometry& gi = capsules_[i].membrane().fineGeometry();
+        const boundBox bi(capsules_[i].membrane().points(), false);
         for (label j = i + 1; j < capsules_.size(); ++j)
         {
-            const boundBox bj(capsules_[j].membrane->points(), false);
+            const boundBox bj(capsules_[j].membrane().points(), false);
             if (!bi.overlaps(bj))
             {
                 continue;
             }
-            const surfaceGeometry gj(capsules_[j].membrane->geometry());
-            const pointField xj(capsules_[j].membrane->points());
+            const pointField xj(capsules_[j].membrane().points());
             for (const point& p : xj)
             {
                 if (winding(gi, p) > 0.5)
                 {
-                    FatalIOErrorInFunction(dict_)
-                        << "capsules " << capsules_[i].name << " and "
-                        << capsules_[j].name << " overlap (the point " << p
-                        << " of " << capsules_[j].name << " is inside "
-                        << capsules_[i].name << "): move their centres apart"
+                    FatalIOErrorInFunction(*dict_)
+                        << "capsules " << capsules_[i].name() << " and "
+                        << capsules_[j].name() << " overlap (the point " << p
+                        << " of " << capsules_[j].name() << " is inside "
+                        << capsules_[i].name() << "): move their centres apart"
                         << exit(FatalIOError);
                 }
             }
@@ -196,14 +153,19 @@ void Foam::capsuleCloud::checkSetup() const
     forAll(Ub, patchi)
     {
         const fvPatch& p = mesh_.boundary()[patchi];
-        if (p.coupled() || !Ub[patchi].fixesValue() || Ub[patchi].type() == "ggemVelocity")
+        if
+        (
+            p.coupled()
+         || !Ub[patchi].fixesValue()
+         || isA<ggemCorrectedBoundary>(Ub[patchi])
+        )
         {
             continue;
         }
         scalar distance = GREAT;
         for (const capsule& c : capsules_)
         {
-            const pointField x(c.membrane->points());
+            const pointField x(c.membrane().points());
             const boundBox bb(x, false);
             for (const point& f : p.Cf())
             {
@@ -211,12 +173,12 @@ void Foam::capsuleCloud::checkSetup() const
             }
         }
         reduce(distance, minOp<scalar>());
-        if (distance < kernel_->cutoff())
+        if (distance < cutoff)
         {
-            FatalIOErrorInFunction(dict_)
+            FatalIOErrorInFunction(*dict_)
                 << "patch " << p.name() << " of U has type "
                 << Ub[patchi].type() << " within the cut-off "
-                << kernel_->cutoff() << " of a capsule (distance "
+                << cutoff << " of a capsule (distance "
                 << distance << "): walls and inlets that a capsule can reach "
                 << "need 'type ggemVelocity; uWall <value>;' in "
                 << U_.objectPath() << exit(FatalIOError);
@@ -227,7 +189,7 @@ void Foam::capsuleCloud::checkSetup() const
                 << "patch " << p.name() << " of U has type "
                 << Ub[patchi].type() << ", not ggemVelocity: its no-slip "
                 << "condition will be wrong if a capsule comes within "
-                << kernel_->cutoff() << " of it" << endl;
+                << cutoff << " of it" << endl;
         }
     }
 
@@ -240,10 +202,9 @@ void Foam::capsuleCloud::checkSetup() const
     if (Pstream::master() && moving())
     {
         const scalar ds = minPointSpacing();
-        const scalar xids = kernel_->xi()*ds;
+        const scalar xids = coupling_.kernel().xi()*ds;
         if (xids < 0.5 || xids > 1)
         {
-            const dictionary& ggem = dict_.subDict("ggem");
             WarningInFunction
                 << "ggem/xi times the membrane point spacing is " << xids
                 << " in " << ggem.name() << ": outside [0.5, 1] "
@@ -282,48 +243,49 @@ Foam::string Foam::capsuleCloud::instability() const
         {
             if (!std::isfinite(coeffs[k]))
             {
-                return "capsule " + c.name + ": the membrane position is not "
+                return "capsule " + c.name() + ": the membrane position is not "
                     "finite (coefficient " + Foam::name(label(k)) + ")";
             }
         }
         if (!std::isfinite(d.maxForceDensity) || !std::isfinite(d.maxTension))
         {
-            return "capsule " + c.name + ": the membrane force is not finite";
+            return "capsule " + c.name() + ": the membrane force is not finite";
         }
-        if (d.maxDilation > maxDilation_ || d.minDilation < 1/maxDilation_)
+        const scalar maxD = settings_.maxDilation();
+        if (d.maxDilation > maxD || d.minDilation < 1/maxD)
         {
-            return "capsule " + c.name + ": the local area ratio left ["
-                + Foam::name(1/maxDilation_) + ", " + Foam::name(maxDilation_)
+            return "capsule " + c.name() + ": the local area ratio left ["
+                + Foam::name(1/maxD) + ", " + Foam::name(maxD)
                 + "] (" + Foam::name(d.minDilation) + " to "
                 + Foam::name(d.maxDilation) + ")";
         }
 
-        const surfaceGeometry g(m.geometry());
+        const surfaceGeometry& g = m.fineGeometry();
         for (label p = 0; p < g.size(); ++p)
         {
             if (g[p].J <= 0 || !std::isfinite(g[p].J))
             {
-                return "capsule " + c.name + ": the membrane folded (zero or"
+                return "capsule " + c.name() + ": the membrane folded (zero or"
                     " negative area element near " + Foam::name(g[p].x) + ")";
             }
         }
         const scalar V = g.volume();
-        if (!(V > 0.5*c.targetVolume && V < 2*c.targetVolume))
+        if (!(V > 0.5*c.targetVolume() && V < 2*c.targetVolume()))
         {
-            return "capsule " + c.name + ": the volume changed to "
-                + Foam::name(V/c.targetVolume) + " times the initial";
+            return "capsule " + c.name() + ": the volume changed to "
+                + Foam::name(V/c.targetVolume()) + " times the initial";
         }
     }
 
-    if (!freeSpace_)
+    if (!freeSpace())
     {
         for (const capsule& c : capsules_)
         {
-            const pointField x(c.membrane->points());
-            const labelList out(pointsOutside(x));
+            const pointField x(c.membrane().points());
+            const labelList out(coupling_.pointsOutside(x));
             if (out.size())
             {
-                return "capsule " + c.name + ": " + Foam::name(out.size())
+                return "capsule " + c.name() + ": " + Foam::name(out.size())
                     + " membrane points left the mesh, e.g. "
                     + Foam::name(x[out[0]]);
             }
@@ -334,20 +296,20 @@ Foam::string Foam::capsuleCloud::instability() const
 }
 
 
-void Foam::capsuleCloud::restoreLastGood()
+void Foam::capsuleCloud::checkForcing() const
 {
-    for (capsule& c : capsules_)
+    // Without the fvOption the membranes' forces never reach the global
+    // problem: the capsules would move in the background flow alone
+    if (!freeSpace() && coupling_.forcingName().empty())
     {
-        if (c.lastGood.size())
-        {
-            c.membrane->setCoefficients(c.lastGood);
-            c.velocity0 = c.lastGoodVelocity0;
-            c.hasVelocity0 = c.lastGoodHasVelocity0;
-        }
+        FatalIOErrorInFunction(*dict_)
+            << "no capsuleForce fvOption adds the capsules' global forcing "
+            << "rho_g to the momentum equation: add to system/fvOptions"
+            << nl << "    capsuleForce { type capsuleForce; }"
+            << nl << "(or 'freeSpace { ... }' to "
+            << dict_->objectPath() << " for unbounded flow without the mesh)"
+            << exit(FatalIOError);
     }
-    --stepIndex_;
-    computeForces();
-    updateGlobalForcing();
 }
 
 

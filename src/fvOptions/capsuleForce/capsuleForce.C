@@ -57,6 +57,14 @@ Foam::fv::capsuleForce::capsuleForce
 {
     fieldNames_ = coeffs_.getOrDefault<wordList>("fields", wordList(1, "U"));
     applied_.setSize(fieldNames_.size(), false);
+
+    // Tell the cloud that its forcing reaches the momentum equation (it
+    // refuses to run without)
+    const capsuleCloud* c = capsuleCloud::find(mesh_);
+    if (c)
+    {
+        c->coupling().attachForcing(name_);
+    }
 }
 
 
@@ -68,7 +76,7 @@ void Foam::fv::capsuleForce::addSup
     const label fieldi
 )
 {
-    eqn += cloud().globalForcing();
+    eqn += cloud().coupling().globalForcing();
 }
 
 
@@ -79,7 +87,7 @@ void Foam::fv::capsuleForce::addSup
     const label fieldi
 )
 {
-    eqn += rho*cloud().globalForcing();
+    eqn += rho*cloud().coupling().globalForcing();
 }
 
 

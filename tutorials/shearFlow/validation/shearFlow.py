@@ -27,7 +27,7 @@ import sys
 
 import numpy as np
 
-from ggemtools import project_dir
+from ggemtools import capsules, project_dir
 
 
 def settings(case):
@@ -46,11 +46,7 @@ def settings(case):
 
 
 def read_series(case):
-    path = os.path.join(case, "postProcessing", "capsules", "0", "capsule0.dat")
-    with open(path) as f:
-        header = [l for l in f if l.startswith("# Time")][0].split()[1:]
-    data = np.loadtxt(path, comments="#")
-    return {name: data[:, i] for i, name in enumerate(header)}
+    return capsules.read_series(case)
 
 
 def references(refdir):

@@ -14,9 +14,15 @@ D over the last tenth of the run (how steady it is); per law with two Ca,
 a row 'Ca 0' with the limit Ca -> 0 of D/Ca from the two (D/Ca = k + b Ca^2:
 D is odd in Ca, reversing the shear mirrors the shape), which is what the
 first-order theory predicts.
+
+With the stresslet columns (capsuleTimeSeries quantities (stresslet)), also
+S_xy/(pi eta a^3 gammaDot) and its limit Ca -> 0 (S_xy is even in Ca
+like D/Ca): the rigid sphere's 10/3 (Batchelor 1970; S = (20/3) pi eta a^3
+E), which any law reaches as the membrane stiffens.
 """
 import collections
 import csv
+import math
 import sys
 
 from ggemtools import capsules
@@ -43,6 +49,8 @@ def main(cases):
             "localOperator": p.get("localOperator", ""), "tEnd": t[-1], "D": D[-1],
             "DoverCa": D[-1] / Ca, "theory": k, "error": D[-1] / Ca / k - 1,
             "lateChange": float(late.max() - late.min()) / D[-1],
+            "SxyOverPi": float(s["Sxy"][-1] / math.pi) if "Sxy" in s else float("nan"),
+            "rigidSphere": 10.0 / 3.0,
         }
         rows.append(row)
         byLaw.setdefault((law, C), []).append(row)
@@ -51,20 +59,24 @@ def main(cases):
             (a, b) = sorted(rs, key=lambda r: r["Ca"])
             r2 = (b["Ca"] / a["Ca"]) ** 2
             lim = (r2 * a["DoverCa"] - b["DoverCa"]) / (r2 - 1)
+            Slim = (r2 * a["SxyOverPi"] - b["SxyOverPi"]) / (r2 - 1)
             k = a["theory"]
             rows.append(dict(a, case="%s_C%g_limit" % (law, C), Ca=0.0, tEnd=float("nan"),
                              D=float("nan"), DoverCa=lim, error=lim / k - 1,
-                             lateChange=max(a["lateChange"], b["lateChange"])))
+                             lateChange=max(a["lateChange"], b["lateChange"]),
+                             SxyOverPi=Slim))
+    for r in rows:
+        r["stressletError"] = r["SxyOverPi"] / r["rigidSphere"] - 1
     with open("smallDeformation.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    print("%-40s %-10s %4s %6s %4s %5s %9s %8s %9s" % (
-        "case", "law", "C", "Ca", "N", "xi", "D/Ca", "theory", "error"))
+    print("%-40s %-10s %4s %6s %4s %5s %9s %8s %9s %10s %9s" % (
+        "case", "law", "C", "Ca", "N", "xi", "D/Ca", "theory", "error", "Sxy/pi", "vs 10/3"))
     for r in rows:
-        print("%-40s %-10s %4g %6g %4d %5g %9.5f %8.5f %+8.3f%%" % (
+        print("%-40s %-10s %4g %6g %4d %5g %9.5f %8.5f %+8.3f%% %10.5f %+8.3f%%" % (
             r["case"], r["law"], r["C"], r["Ca"], r["N"], r["xi"], r["DoverCa"], r["theory"],
-            100 * r["error"]))
+            100 * r["error"], r["SxyOverPi"], 100 * r["stressletError"]))
 
 
     import matplotlib

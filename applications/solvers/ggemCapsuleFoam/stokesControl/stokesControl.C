@@ -41,11 +41,8 @@ Foam::IOobject Foam::stokesControl::prevIO
 }
 
 
-void Foam::stokesControl::extrapolate()
+void Foam::stokesControl::extrapolate(const scalar dt)
 {
-    const Time& runTime = U_.time();
-    const scalar dt = runTime.deltaTValue();
-
     // Lagrange weights of the solutions at 0, -dt0, -dt0 - dt1 (relative to
     // the current one) for the value at +dt
     const label q = min(extrapolationOrder_, nValid_ - 1);
@@ -281,13 +278,13 @@ Foam::stokesControl::stokesControl
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::stokesControl::start()
+void Foam::stokesControl::start(const scalar dt)
 {
     read();
 
     if (extrapolationOrder_ > 0)
     {
-        extrapolate();
+        extrapolate(dt);
     }
 
     iter_ = 0;

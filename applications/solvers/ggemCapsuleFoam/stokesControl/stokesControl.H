@@ -172,8 +172,9 @@ class stokesControl
         //- IOobject of the k-th previous solution of a field (k = 0, 1)
         IOobject prevIO(const regIOobject& field, const label k) const;
 
-        //- Extrapolate U and p to the new time; shift the history
-        void extrapolate();
+        //- Extrapolate U and p by dt from the last solution; shift the
+        //  history
+        void extrapolate(const scalar dt);
 
         //- The first solve of a run that starts from initial fields
         bool initialSolve() const
@@ -221,8 +222,15 @@ public:
 
     // Member Functions
 
-        //- Begin one global solve (and extrapolate the initial guess)
-        void start();
+        //- Begin one global solve, the state dt after the last solved one
+        //  (and extrapolate the initial guess by dt)
+        void start(const scalar dt);
+
+        //- Begin one global solve a time step after the last
+        void start()
+        {
+            start(U_.time().deltaTValue());
+        }
 
         //- True while another iteration of the current solve is needed;
         //- reports the solve when it ends

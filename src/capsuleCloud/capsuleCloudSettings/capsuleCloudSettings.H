@@ -1,0 +1,213 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Class
+    Foam::capsuleCloudSettings
+
+Group
+    grpCapsuleCloud
+
+Description
+    The settings of constant/capsuleProperties, read and checked in one
+    place, with the conversion of the dimensionless moduli of each capsule:
+
+        Ca = eta U/Es          U = velocityScale (gammaDot a, Ubar)
+        CB = EB/(a^2 Es)       a = the reference shape's radius
+
+    and the scales of the optional SI output: stress Es_SI/(Es length),
+    tension Es_SI/Es, time (eta_SI length/Es_SI)/(eta/Es), with the first
+    capsule's Es (docs/membrane.md).
+
+    Keywords: see capsuleCloud.  Run-time selected models (timeScheme,
+    ggem/localOperator, each capsule's law and referenceShape) read their
+    own keywords from the same dictionaries.
+
+SourceFiles
+    capsuleCloudSettings.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef capsuleCloudSettings_H
+#define capsuleCloudSettings_H
+
+#include "dictionary.H"
+#include "capsule.H"
+#include "PtrList.H"
+#include "tensor.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                    Class capsuleCloudSettings Declaration
+\*---------------------------------------------------------------------------*/
+
+class capsuleCloudSettings
+{
+public:
+
+    //- Scales of the SI columns of the output
+    struct unitsSI
+    {
+        bool active = false;
+        scalar length = 1;      //!< metres per length unit
+        scalar time = 1;        //!< seconds per time unit
+        scalar stress = 1;      //!< pascals per unit of force density
+        scalar tension = 1;     //!< N/m per unit of tension
+    };
+
+
+private:
+
+    // Private Data
+
+        //- The dictionary (constant/capsuleProperties)
+        const dictionary& dict_;
+
+        //- Viscosity eta
+        scalar eta_;
+
+        //- GGEM: screening alpha, regularisation xi, cut-off in units of
+        //  1/alpha
+        scalar alpha_, xi_, cutoffAlpha_;
+
+        //- Volume conservation
+        capsule::volumeCorrectionType volumeCorrection_;
+
+        //- Bound of the local area ratio
+        scalar maxDilation_;
+
+        //- Unbounded flow without the mesh and its velocity gradient
+        bool freeSpace_;
+        tensor backgroundGradient_;
+
+        //- Output: plane of the Taylor parameter, U + u_l, SI scales
+        vector flowDirection_, gradientDirection_;
+        bool writeTotalVelocity_;
+        unitsSI SI_;
+
+        //- Fixed regularised point forces (validation)
+        pointField fixedPoints_;
+        vectorField fixedForces_;
+
+
+    // Private Member Functions
+
+        //- The membrane of one capsule dictionary (Ca, CB converted)
+        autoPtr<capsuleMembrane> newMembrane
+        (
+            const word& name,
+            const dictionary& capsuleDict
+        ) const;
+
+
+public:
+
+    // Constructors
+
+        //- Read the settings from the dictionary, with viscosity eta
+        capsuleCloudSettings(const dictionary& dict, const scalar eta);
+
+
+    // Member Functions
+
+        //- The dictionary
+        const dictionary& dict() const
+        {
+            return dict_;
+        }
+
+        //- The ggem sub-dictionary (its localOperator keywords)
+        const dictionary& ggemDict() const
+        {
+            return dict_.subDict("ggem");
+        }
+
+        scalar alpha() const
+        {
+            return alpha_;
+        }
+
+        scalar xi() const
+        {
+            return xi_;
+        }
+
+        //- Cut-off radius in units of 1/alpha
+        scalar cutoffAlpha() const
+        {
+            return cutoffAlpha_;
+        }
+
+        capsule::volumeCorrectionType volumeCorrection() const
+        {
+            return volumeCorrection_;
+        }
+
+        scalar maxDilation() const
+        {
+            return maxDilation_;
+        }
+
+        bool freeSpace() const
+        {
+            return freeSpace_;
+        }
+
+        const tensor& backgroundGradient() const
+        {
+            return backgroundGradient_;
+        }
+
+        const vector& flowDirection() const
+        {
+            return flowDirection_;
+        }
+
+        const vector& gradientDirection() const
+        {
+            return gradientDirection_;
+        }
+
+        bool writeTotalVelocity() const
+        {
+            return writeTotalVelocity_;
+        }
+
+        const pointField& fixedPoints() const
+        {
+            return fixedPoints_;
+        }
+
+        const vectorField& fixedForces() const
+        {
+            return fixedForces_;
+        }
+
+        //- The capsules of the dictionary, at their initial shapes
+        PtrList<capsule> newCapsules() const;
+
+        //- The SI scales, with the first capsule's Es (inactive without
+        //  an SI dictionary or capsules)
+        unitsSI SI(const PtrList<capsule>& capsules) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

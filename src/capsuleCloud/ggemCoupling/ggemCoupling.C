@@ -1,0 +1,223 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "ggemCoupling.H"
+#include "calculatedFvPatchFields.H"
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::ggemCoupling::ggemCoupling
+(
+    const volVectorField& U,
+    const scalar eta,
+    const capsuleCloudSettings& settings,
+    stepTimings& timings
+)
+:
+    U_(U),
+    mesh_(U.mesh()),
+    kernel_(eta, settings.alpha(), settings.xi(), settings.cutoffAlpha()),
+    localOperator_(localOperator::New(settings.ggemDict(), kernel_)),
+    lattice_(U.mesh()),
+    freeSpace_(settings.freeSpace()),
+    backgroundGradient_(settings.backgroundGradient()),
+    fixedPoints_(settings.fixedPoints()),
+    fixedForces_(settings.fixedForces()),
+    sources_(),
+    sourceForces_(),
+    sourceBins_(),
+    sourceBounds_(),
+    // Bins of half the cut-off: a query visits 3.7 times the points within
+    // the cut-off instead of 6.4 (pointBins)
+    cellBins_
+    (
+        new pointBins(U.mesh().C().primitiveField(), 0.5*kernel_.cutoff())
+    ),
+    rhoGlobal_
+    (
+        IOobject
+        (
+            "rhoGlobal",
+            U.time().timeName(),
+            U.mesh(),
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        U.mesh(),
+        dimensionedVector(dimAcceleration, Zero)
+    ),
+    wallCorrection_(U.mesh().boundary().size()),
+    faceBins_(U.mesh().boundary().size()),
+    wallCorrectionValid_(false),
+    forcingName_(),
+    timings_(timings)
+{}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::vector Foam::ggemCoupling::localVelocityAt(const point& x) const
+{
+    vector u(Zero);
+    if (sourceBins_.valid())
+    {
+        const screenedStokeslet& G = kernel_;
+        sourceBins_->forNeighbours
+        (
+            x,
+            G.cutoff(),
+            [&](const label i, const vector& r, const scalar)
+            {
+                u += G.localVelocity(r, sourceForces_[i]);
+            }
+        );
+    }
+    return u;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
+{
+    clockValue clock(true);
+
+    // Membrane points and point forces
+    DynamicList<point> pts;
+    DynamicList<vector> fs;
+    for (const capsule& c : capsules)
+    {
+        pts.append(c.membrane().points());
+        fs.append(c.membrane().pointForces());
+    }
+    pts.append(fixedPoints_);
+    fs.append(fixedForces_);
+
+    if (freeSpace_)
+    {
+        sources_.transfer(pts);
+        sourceForces_.transfer(fs);
+        timings_.spreading += stepTimings::lap(clock);
+        return;
+    }
+
+    // With their periodic images within the cut-off of the domain
+    const boundBox bb(pts, false);
+    const List<vector> shifts = lattice_.shifts(bb, kernel_.cutoff());
+    sources_.setSize(pts.size()*shifts.size());
+    sourceForces_.setSize(sources_.size());
+    label k = 0;
+    for (const vector& s : shifts)
+    {
+        forAll(pts, i)
+        {
+            sources_[k] = pts[i] + s;
+            sourceForces_[k] = fs[i];
+            ++k;
+        }
+    }
+    sourceBins_.reset(new pointBins(sources_, 0.5*kernel_.cutoff()));
+    sourceBounds_ = boundBox(sources_, false);
+
+    // rho_g = sum_i f_i g(x - x_i) at the cell centres within the cut-off
+    vectorField& rho = rhoGlobal_.primitiveFieldRef();
+    rho = Zero;
+    const screenedStokeslet& G = kernel_;
+    forAll(sources_, i)
+    {
+        const vector& f = sourceForces_[i];
+        cellBins_->forNeighbours
+        (
+            sources_[i],
+            G.cutoff(),
+            [&](const label celli, const vector&, const scalar r2)
+            {
+                rho[celli] += G.screening(r2)*f;
+            }
+        );
+    }
+    rhoGlobal_.correctBoundaryConditions();
+
+    timings_.spreading += stepTimings::lap(clock);
+
+    wallCorrectionValid_ = false;
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::ggemCoupling::localVelocity
+(
+    const UList<point>& x
+) const
+{
+    tmp<vectorField> tu(new vectorField(x.size()));
+    vectorField& u = tu.ref();
+    forAll(x, p)
+    {
+        u[p] = localVelocityAt(x[p]);
+    }
+    return tu;
+}
+
+
+Foam::tmp<Foam::volVectorField> Foam::ggemCoupling::totalVelocity() const
+{
+    tmp<volVectorField> tUtotal
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "Utotal",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            U_,
+            calculatedFvPatchVectorField::typeName
+        )
+    );
+    volVectorField& Utotal = tUtotal.ref();
+
+    vectorField& ut = Utotal.primitiveFieldRef();
+    const screenedStokeslet& G = kernel_;
+    forAll(sources_, i)
+    {
+        const vector& f = sourceForces_[i];
+        cellBins_->forNeighbours
+        (
+            sources_[i],
+            G.cutoff(),
+            [&](const label celli, const vector& r, const scalar)
+            {
+                ut[celli] += G.localVelocity(r, f);
+            }
+        );
+    }
+
+    // On the walls and inlets: u_g + u_l = u_wall
+    volVectorField::Boundary& utb = Utotal.boundaryFieldRef();
+    forAll(utb, patchi)
+    {
+        if (!utb[patchi].coupled())
+        {
+            utb[patchi] =
+                U_.boundaryField()[patchi]
+              + wallCorrection(mesh_.boundary()[patchi]);
+        }
+    }
+
+    return tUtotal;
+}
+
+
+// ************************************************************************* //

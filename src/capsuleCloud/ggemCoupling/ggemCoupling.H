@@ -1,0 +1,257 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Class
+    Foam::ggemCoupling
+
+Group
+    grpCapsuleCloud
+
+Description
+    The coupling of the membranes' point forces to the flow by the General
+    Geometry Ewald-like Method (paper section 2.1).  Each membrane point
+    x_i carries the point force f_i it exerts on the fluid; the velocity is
+    u = u_l + u_g:
+
+    - local part, analytic: u_l(x) = sum_i G_l(x - x_i).f_i with the
+      screened Stokeslet G_l of eq. 4 (screenedStokeslet), summed over the
+      sources within the cut-off by a cell list (pointBins), periodic
+      images included; at a membrane's own points the local operator
+      (localOperator, run-time selectable) corrects the sum towards the
+      single-layer integral;
+    - global part, on the mesh: the Stokes flow forced by
+      rho_g(x) = sum_i f_i g(x - x_i) at the cell centres (eq. 3; the
+      capsuleForce fvOption adds it), with the boundary values
+      u_g = u_wall - u_l on the faces of the patches whose condition is a
+      ggemCorrectedBoundary (ggemVelocity), interpolated to the membrane
+      points (cellPoint).  In a closed domain the correction is balanced
+      to zero net flux, as the exact u_l has.
+
+    In free space (no mesh solve) u = L.x + sum_i G_xi(x - x_i).f_i, the
+    GGEM split of the regularised Stokeslet undone, without periodic
+    images.
+
+    All processors hold all sources; a membrane point's global velocity
+    comes from the lowest-numbered processor whose cells hold it.
+
+SourceFiles
+    ggemCoupling.C
+    ggemCouplingVelocity.C
+    ggemCouplingWalls.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ggemCoupling_H
+#define ggemCoupling_H
+
+#include "volFields.H"
+#include "PtrList.H"
+#include "capsule.H"
+#include "capsuleCloudSettings.H"
+#include "screenedStokeslet.H"
+#include "localOperator.H"
+#include "pointBins.H"
+#include "periodicLattice.H"
+#include "stepTimings.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class ggemCoupling Declaration
+\*---------------------------------------------------------------------------*/
+
+class ggemCoupling
+{
+    // Private Data
+
+        //- The velocity field (the global part) and its mesh
+        const volVectorField& U_;
+        const fvMesh& mesh_;
+
+        //- GGEM kernels
+        screenedStokeslet kernel_;
+
+        //- The local velocity at each membrane's own points
+        autoPtr<localOperator> localOperator_;
+
+        //- Periodic translations of the mesh
+        periodicLattice lattice_;
+
+        //- Unbounded flow u = L.x + ... without the mesh
+        bool freeSpace_;
+        tensor backgroundGradient_;
+
+        //- Fixed point forces (validation: a regularised Stokeslet)
+        pointField fixedPoints_;
+        vectorField fixedForces_;
+
+        //- Sources: membrane points and their periodic images, point forces
+        pointField sources_;
+        vectorField sourceForces_;
+        autoPtr<pointBins> sourceBins_;
+        boundBox sourceBounds_;
+
+        //- Cell centres in bins (the mesh does not move)
+        autoPtr<pointBins> cellBins_;
+
+        //- Global forcing rho_g at the cell centres
+        volVectorField rhoGlobal_;
+
+        //- Wall corrections u_l at the face centres, per patch (lazy)
+        mutable PtrList<vectorField> wallCorrection_;
+        mutable PtrList<pointBins> faceBins_;
+        mutable bool wallCorrectionValid_;
+
+        //- The fvOption that adds rho_g (empty: none attached)
+        mutable word forcingName_;
+
+        //- Time spent per part
+        stepTimings& timings_;
+
+
+    // Private Member Functions
+
+        //- u_l at the faces of every corrected patch, flux-balanced in a
+        //  closed domain (every boundary of U fixes the value)
+        void computeWallCorrections() const;
+
+        //- Sum of G_l(x - x_i).f_i over the sources near x
+        vector localVelocityAt(const point& x) const;
+
+        //- The smoothed tangential density J^(-1/2) P S[P J^(1/2) f] of a
+        //  membrane's force density (the local operator's input)
+        tmp<vectorField> tangentialDensity(const capsuleMembrane& m) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the velocity, the viscosity and the settings
+        ggemCoupling
+        (
+            const volVectorField& U,
+            const scalar eta,
+            const capsuleCloudSettings& settings,
+            stepTimings& timings
+        );
+
+        //- No copy construct
+        ggemCoupling(const ggemCoupling&) = delete;
+
+
+    // Member Functions
+
+        // Access
+
+            const screenedStokeslet& kernel() const
+            {
+                return kernel_;
+            }
+
+            const localOperator& ownSurfaceOperator() const
+            {
+                return *localOperator_;
+            }
+
+            const periodicLattice& lattice() const
+            {
+                return lattice_;
+            }
+
+            bool freeSpace() const
+            {
+                return freeSpace_;
+            }
+
+            //- The global forcing rho_g at the cell centres
+            const volVectorField& globalForcing() const
+            {
+                return rhoGlobal_;
+            }
+
+
+        // The algorithm
+
+            //- Step 5: the sources of the membranes' point forces, rho_g,
+            //  and clear the wall corrections
+            void update(const PtrList<capsule>& capsules);
+
+            //- The wall correction u_l at the face centres of a patch
+            //  (zero beyond the cut-off), cached until the next update
+            const vectorField& wallCorrection(const fvPatch& p) const;
+
+            //- Step 1: u_l at the points of every membrane (the local
+            //  operator's at its own points; in free space the whole
+            //  velocity)
+            PtrList<vectorField> localMembraneVelocities
+            (
+                const PtrList<capsule>& capsules
+            ) const;
+
+            //- Step 2 (after the global solve): u_g interpolated at the
+            //  points of every membrane (zero in free space)
+            PtrList<vectorField> globalMembraneVelocities
+            (
+                const PtrList<capsule>& capsules
+            ) const;
+
+
+        // Velocities at arbitrary points
+
+            //- u_l at the points
+            tmp<vectorField> localVelocity(const UList<point>& x) const;
+
+            //- u_g interpolated at the points (parallel: each from the
+            //  processor holding it); points outside the mesh give a
+            //  fatal error naming them
+            tmp<vectorField> globalVelocity(const UList<point>& x) const;
+
+            //- U + u_l at the cell centres, u_wall on the walls and inlets
+            tmp<volVectorField> totalVelocity() const;
+
+
+        // Geometry
+
+            //- The points moved by whole periods into the periodic domain
+            tmp<pointField> wrapped(const UList<point>& x) const;
+
+            //- Indices of the points that no processor's cells hold
+            labelList pointsOutside(const UList<point>& x) const;
+
+
+        // The forcing
+
+            //- Record the fvOption that adds rho_g to the momentum equation
+            void attachForcing(const word& name) const
+            {
+                forcingName_ = name;
+            }
+
+            //- The fvOption that adds rho_g (empty: none)
+            const word& forcingName() const
+            {
+                return forcingName_;
+            }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

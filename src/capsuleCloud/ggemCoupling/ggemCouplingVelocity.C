@@ -1,0 +1,278 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Description
+    The velocity u_l + u_g at the membrane points (paper steps 1 and 2) and
+    the global part at arbitrary points.
+
+\*---------------------------------------------------------------------------*/
+
+#include "ggemCoupling.H"
+#include "interpolationCellPoint.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::tmp<Foam::vectorField> Foam::ggemCoupling::tangentialDensity
+(
+    const capsuleMembrane& m
+) const
+{
+    // J^(-1/2) P S[P J^(1/2) f]: S the spectral filter, self-adjoint in the
+    // sphere's measure, so the correction's power int f.u dA is a quadratic
+    // form D'(W0 S)D >= 0 on any shape (it only removes energy); the outer
+    // P is the operator's own projection
+    const surfaceGeometry& g = m.coarseGeometry();
+    const vectorField& f = m.forceDensity();
+    vectorField t(g.size());
+    scalar A = 0;
+    forAll(t, p)
+    {
+        const vector& n = g[p].n;
+        A += g[p].w;
+        t[p] = std::sqrt(g[p].J)*(f[p] - (f[p] & n)*n);
+    }
+    const scalar R = std::sqrt(A/(4*constant::mathematical::pi));
+    t = m.filtered(t, localOperator_->densityFilter(m.N(), R));
+    forAll(t, p)
+    {
+        t[p] /= std::sqrt(g[p].J);
+    }
+    return tmp<vectorField>(new vectorField(std::move(t)));
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+namespace
+{
+    // All membrane points in one list (one interpolation setup, one
+    // parallel exchange), with each capsule's offset in it
+    Foam::pointField allPoints
+    (
+        const Foam::PtrList<Foam::capsule>& capsules,
+        Foam::labelList& offset
+    )
+    {
+        using namespace Foam;
+        offset.setSize(capsules.size() + 1);
+        offset[0] = 0;
+        forAll(capsules, ci)
+        {
+            offset[ci + 1] = offset[ci] + capsules[ci].membrane().nPoints();
+        }
+        pointField x(offset.last());
+        forAll(capsules, ci)
+        {
+            SubList<point>(x, offset[ci + 1] - offset[ci], offset[ci]) =
+                capsules[ci].membrane().points();
+        }
+        return x;
+    }
+
+    // The parts of a list that belong to each capsule
+    Foam::PtrList<Foam::vectorField> split
+    (
+        const Foam::vectorField& u,
+        const Foam::labelList& offset
+    )
+    {
+        using namespace Foam;
+        PtrList<vectorField> out(offset.size() - 1);
+        forAll(out, ci)
+        {
+            out.set
+            (
+                ci,
+                new vectorField
+                (
+                    SubList<vector>(u, offset[ci + 1] - offset[ci], offset[ci])
+                )
+            );
+        }
+        return out;
+    }
+}
+
+
+Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
+(
+    const PtrList<capsule>& capsules
+) const
+{
+    labelList offset;
+    const pointField x(allPoints(capsules, offset));
+
+    clockValue clock(true);
+    vectorField u(x.size(), Zero);
+    if (freeSpace_)
+    {
+        // Direct sum of the regularised Stokeslets of all points
+        const screenedStokeslet& G = kernel_;
+        forAll(x, p)
+        {
+            vector up = backgroundGradient_ & x[p];
+            forAll(sources_, i)
+            {
+                up += G.regularisedVelocity(x[p] - sources_[i], sourceForces_[i]);
+            }
+            u[p] = up;
+        }
+    }
+    else
+    {
+        u = localVelocity(x);
+    }
+
+    // The sums at each membrane's own points made its local velocity
+    if (localOperator_->correctsOwnSurface())
+    {
+        forAll(capsules, ci)
+        {
+            const capsuleMembrane& m = capsules[ci].membrane();
+            const surfaceGeometry& g = m.coarseGeometry();
+            vectorField n(g.size());
+            forAll(n, p)
+            {
+                n[p] = g[p].n;
+            }
+            const label np = offset[ci + 1] - offset[ci];
+            SubList<vector> uc(u, np, offset[ci]);
+            localOperator_->correctOwnSurface
+            (
+                SubList<point>(x, np, offset[ci]),
+                n,
+                m.pointForces(),
+                tangentialDensity(m),
+                uc
+            );
+        }
+    }
+    timings_.local += stepTimings::lap(clock);
+
+    return split(u, offset);
+}
+
+
+Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::globalMembraneVelocities
+(
+    const PtrList<capsule>& capsules
+) const
+{
+    labelList offset;
+    const pointField x(allPoints(capsules, offset));
+
+    if (freeSpace_)
+    {
+        return split(vectorField(x.size(), Zero), offset);
+    }
+
+    clockValue clock(true);
+    const vectorField ug(globalVelocity(x));
+    timings_.interpolation += stepTimings::lap(clock);
+
+    return split(ug, offset);
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::ggemCoupling::globalVelocity
+(
+    const UList<point>& x
+) const
+{
+    const interpolationCellPoint<vector> interp(U_);
+
+    tmp<vectorField> tu(new vectorField(x.size(), Zero));
+    vectorField& u = tu.ref();
+
+    // Each point, wrapped into the periodic domain, from the lowest-numbered
+    // processor that holds it
+    const pointField xw(wrapped(x));
+    labelList holder(x.size(), labelMax);
+    labelList cells(x.size(), -1);
+    forAll(x, p)
+    {
+        cells[p] = mesh_.findCell(xw[p]);
+        if (cells[p] >= 0)
+        {
+            holder[p] = Pstream::myProcNo();
+        }
+    }
+    Pstream::listCombineGather(holder, minEqOp<label>());
+    Pstream::listCombineScatter(holder);
+
+    forAll(x, p)
+    {
+        if (holder[p] == labelMax)
+        {
+            FatalErrorInFunction
+                << "membrane point " << x[p] << " is outside the mesh at "
+                << "time " << mesh_.time().timeName()
+                << ": a capsule left the domain or crossed a wall"
+                << exit(FatalError);
+        }
+        if (holder[p] == Pstream::myProcNo())
+        {
+            u[p] = interp.interpolate(xw[p], cells[p]);
+        }
+    }
+    Pstream::listCombineGather(u, plusEqOp<vector>());
+    Pstream::listCombineScatter(u);
+
+    return tu;
+}
+
+
+Foam::tmp<Foam::pointField> Foam::ggemCoupling::wrapped
+(
+    const UList<point>& x
+) const
+{
+    tmp<pointField> txw(new pointField(x));
+    if (lattice_.periods().size())
+    {
+        pointField& xw = txw.ref();
+        forAll(xw, p)
+        {
+            xw[p] += lattice_.wrapShift(xw[p]);
+        }
+    }
+    return txw;
+}
+
+
+Foam::labelList Foam::ggemCoupling::pointsOutside(const UList<point>& x) const
+{
+    // Points found in no processor's cells (after the periodic wrap)
+    const pointField xw(wrapped(x));
+    labelList found(x.size(), 0);
+    forAll(x, p)
+    {
+        if (mesh_.findCell(xw[p]) >= 0)
+        {
+            found[p] = 1;
+        }
+    }
+    Pstream::listCombineGather(found, plusEqOp<label>());
+    Pstream::listCombineScatter(found);
+
+    DynamicList<label> outside;
+    forAll(found, p)
+    {
+        if (!found[p])
+        {
+            outside.append(p);
+        }
+    }
+    return labelList(std::move(outside));
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,140 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Description
+    The boundary correction u_g = u_wall - u_l: the local velocity at the
+    face centres of the corrected patches.
+
+\*---------------------------------------------------------------------------*/
+
+#include "ggemCoupling.H"
+#include "ggemCorrectedBoundary.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::ggemCoupling::computeWallCorrections() const
+{
+    clockValue clock(true);
+
+    const fvBoundaryMesh& bm = mesh_.boundary();
+    const volVectorField::Boundary& Ub = U_.boundaryField();
+
+    boundBox reach(sourceBounds_);
+    reach.min() -= vector::uniform(kernel_.cutoff());
+    reach.max() += vector::uniform(kernel_.cutoff());
+
+    const screenedStokeslet& G = kernel_;
+    bool closed = true;
+    scalar flux = 0;
+    scalar area = 0;
+
+    forAll(bm, patchi)
+    {
+        const fvPatch& p = bm[patchi];
+        if (!p.coupled() && p.size() && !Ub[patchi].fixesValue())
+        {
+            closed = false;
+        }
+
+        vectorField* u = new vectorField(p.size(), Zero);
+        wallCorrection_.set(patchi, u);
+
+        if
+        (
+            !isA<ggemCorrectedBoundary>(Ub[patchi])
+         || !p.size()
+         || sources_.empty()
+        )
+        {
+            continue;
+        }
+        if (!reach.overlaps(boundBox(p.Cf(), false)))
+        {
+            continue;
+        }
+
+        if (!faceBins_.set(patchi))
+        {
+            faceBins_.set(patchi, new pointBins(p.Cf(), G.cutoff()));
+        }
+        vectorField& uRef = *u;
+        forAll(sources_, i)
+        {
+            const vector& f = sourceForces_[i];
+            faceBins_[patchi].forNeighbours
+            (
+                sources_[i],
+                G.cutoff(),
+                [&](const label facei, const vector& r, const scalar)
+                {
+                    uRef[facei] += G.localVelocity(r, f);
+                }
+            );
+        }
+
+        const vectorField& Sf = p.Sf();
+        forAll(uRef, facei)
+        {
+            if (magSqr(uRef[facei]) > 0)
+            {
+                flux += uRef[facei] & Sf[facei];
+                area += p.magSf()[facei];
+            }
+        }
+    }
+
+    reduce(closed, andOp<bool>());
+
+    // In a closed domain the net flux of u_l through the boundary vanishes;
+    // its discretisation error (second order) would make the global problem
+    // unsolvable: remove it where the correction acts
+    if (closed)
+    {
+        reduce(flux, sumOp<scalar>());
+        reduce(area, sumOp<scalar>());
+        if (area > VSMALL)
+        {
+            const scalar q = flux/area;
+            forAll(bm, patchi)
+            {
+                vectorField& u = wallCorrection_[patchi];
+                const vectorField nf(bm[patchi].nf());
+                forAll(u, facei)
+                {
+                    if (magSqr(u[facei]) > 0)
+                    {
+                        u[facei] -= q*nf[facei];
+                    }
+                }
+            }
+        }
+    }
+
+    wallCorrectionValid_ = true;
+    timings_.wall += stepTimings::lap(clock);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+const Foam::vectorField& Foam::ggemCoupling::wallCorrection
+(
+    const fvPatch& p
+) const
+{
+    if (!wallCorrectionValid_)
+    {
+        computeWallCorrections();
+    }
+    return wallCorrection_[p.index()];
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,73 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "stresslet.H"
+#include "capsuleCloud.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace capsuleQuantities
+{
+    defineTypeNameAndDebug(stresslet, 0);
+    addToRunTimeSelectionTable(capsuleQuantity, stresslet, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::capsuleQuantities::stresslet::stresslet(const dictionary& dict)
+:
+    capsuleQuantity(dict)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::wordList Foam::capsuleQuantities::stresslet::columns() const
+{
+    return wordList({"Sxx", "Sxy", "Sxz", "Syy", "Syz", "Szz"});
+}
+
+
+void Foam::capsuleQuantities::stresslet::values
+(
+    const capsuleCloud&,
+    const capsule& c,
+    DynamicList<scalar>& row
+) const
+{
+    const capsuleMembrane& m = c.membrane();
+    const point xc = m.fineGeometry().centroid();
+    const pointField x(m.points());
+    const vectorField& F = m.pointForces();
+
+    tensor xf(Zero);
+    forAll(x, p)
+    {
+        xf += (x[p] - xc)*F[p];
+    }
+    const symmTensor S(-dev(symm(xf)));
+
+    row.append(S.xx());
+    row.append(S.xy());
+    row.append(S.xz());
+    row.append(S.yy());
+    row.append(S.yz());
+    row.append(S.zz());
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,111 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "capsuleVTK.H"
+#include "capsuleCloud.H"
+#include "Time.H"
+#include "addToRunTimeSelectionTable.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(capsuleVTK, 0);
+    addToRunTimeSelectionTable(functionObject, capsuleVTK, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::functionObjects::capsuleVTK::capsuleVTK
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    directory_("VTK"),
+    writers_(),
+    lastIndex_(-1)
+{
+    read(dict);
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::functionObjects::capsuleVTK::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    if (writers_.empty())
+    {
+        directory_ = dict.getOrDefault<fileName>("directory", "VTK");
+    }
+    return true;
+}
+
+
+bool Foam::functionObjects::capsuleVTK::execute()
+{
+    return true;
+}
+
+
+bool Foam::functionObjects::capsuleVTK::write()
+{
+    if (time_.timeIndex() == lastIndex_)
+    {
+        return true;
+    }
+    lastIndex_ = time_.timeIndex();
+
+    // A case without capsules has nothing to write
+    const capsuleCloud* cloud = capsuleCloud::find(mesh_);
+    if (!cloud || !Pstream::master())
+    {
+        return true;
+    }
+
+    const PtrList<capsule>& capsules = cloud->capsules();
+    if (writers_.empty())
+    {
+        const fileName dir(time_.globalPath()/directory_);
+        writers_.setSize(capsules.size());
+        forAll(capsules, ci)
+        {
+            writers_.set
+            (
+                ci,
+                new membraneVTKWriter(dir/(capsules[ci].name() + ".vtp.series"))
+            );
+        }
+    }
+
+    forAll(capsules, ci)
+    {
+        writers_[ci].append
+        (
+            capsules[ci].membrane(),
+            capsules[ci].name() + "_" + time_.timeName(),
+            time_.value()
+        );
+    }
+
+    return true;
+}
+
+
+// ************************************************************************* //
