@@ -10,13 +10,7 @@ import numpy as np
 from ggemtools import project_dir
 
 
-def read_series(case, capsule="capsule0", start="0"):
-    """Columns of postProcessing/capsules/<start>/<capsule>.dat as arrays."""
-    path = os.path.join(case, "postProcessing", "capsules", start, capsule + ".dat")
-    with open(path) as f:
-        header = [l for l in f if l.startswith("# Time")][0].split()[1:]
-    data = np.atleast_2d(np.loadtxt(path, comments="#"))
-    return {name: data[:, i] for i, name in enumerate(header)}
+from ggemtools.readers import read_series  # noqa: F401 (the reader lives there)
 
 
 def case_settings(case, keys):

@@ -15,14 +15,13 @@ F y = 14a (or the last write).
 """
 
 import csv
-import json
 import os
 import re
 import sys
 
 import numpy as np
 
-from ggemtools import foam
+from ggemtools import foam, readers
 
 
 def params(case):
@@ -54,24 +53,13 @@ def label(p):
 
 
 def series(case):
-    path = os.path.join(case, "postProcessing", "capsules", "0", "capsule0.dat")
-    with open(path) as f:
-        header = [l for l in f if l.startswith("# Time")][0].split()[1:]
-    d = np.loadtxt(path, comments="#")
-    return {h: d[:, i] for i, h in enumerate(header)}
+    return readers.read_series(case)
 
 
 def read_vtp(path):
-    txt = open(path).read()
-    def array(key):
-        i = txt.index(key)
-        i = txt.rfind("<DataArray", 0, i) if txt.rfind("<DataArray", 0, i) > txt.rfind(">", 0, i) - 1 \
-            and "<DataArray" in txt[txt.rfind("<", 0, i):i] else txt.index("<DataArray", i)
-        b = txt.index(">", i) + 1
-        return np.array(txt[b:txt.index("</DataArray>", b)].split(), dtype=float)
-    pts = array("<Points>").reshape(-1, 3)
-    F = array('Name="forceDensity"').reshape(-1, 3)
-    return pts, np.linalg.norm(F, axis=1)
+    """Points and |force density| of a membrane .vtp."""
+    pts, data = readers.read_vtp(path)
+    return pts, np.linalg.norm(data["forceDensity"], axis=1)
 
 
 def positions(s):
@@ -91,8 +79,7 @@ def positions(s):
 
 
 def vtk_files(case):
-    js = json.load(open(os.path.join(case, "VTK", "capsule0.vtp.series")))
-    return [(f["time"], os.path.join(case, "VTK", f["name"])) for f in js["files"]]
+    return readers.read_vtp_series(os.path.join(case, "VTK", "capsule0.vtp.series"))
 
 
 def main(cases):
