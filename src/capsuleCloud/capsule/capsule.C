@@ -40,6 +40,7 @@ Foam::capsule::capsule
     volumeCorrected_(0),
     volumeFlux_(0),
     periodShift_(Zero),
+    externalForce_(),
     lastGood_(),
     lastGoodVelocity0_(),
     lastGoodHasVelocity0_(false)
@@ -51,6 +52,12 @@ Foam::capsule::capsule
 Foam::point Foam::capsule::unwrappedCentre() const
 {
     return membrane_->fineGeometry().centroid() - periodShift_;
+}
+
+
+Foam::vector Foam::capsule::externalForce(const scalar t) const
+{
+    return externalForce_.valid() ? externalForce_->value(t) : Zero;
 }
 
 

@@ -28,6 +28,9 @@ Description
                   normal by (V0 - V)/A (Zhao et al. 2010)
     \endverbatim
 
+    An imposed total force F(t) (keyword force, a Function1: buoyancy, an
+    optical trap, a push in a test) acts as the point forces F w_i/A.
+
     The state written at write times is what a restart needs to continue
     the same trajectory: the coefficients, the previous step's velocity
     (AB2), the target volume, the accumulated volume correction and the sum
@@ -45,6 +48,7 @@ SourceFiles
 #include "membraneTimeScheme.H"
 #include "periodicLattice.H"
 #include "Enum.H"
+#include "Function1.H"
 #include "autoPtr.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -96,6 +100,10 @@ private:
         //- Sum of the periodic wraps (the centre's unwrapped position is
         //  the centroid minus it)
         vector periodShift_;
+
+        //- An imposed total force on the capsule against time (nullptr:
+        //  none), spread over the membrane by area
+        autoPtr<Function1<vector>> externalForce_;
 
         //- The state before the last step (the graceful stop)
         std::vector<double> lastGood_;
@@ -156,6 +164,15 @@ public:
 
             //- The centroid unwrapped across periodic boundaries
             point unwrappedCentre() const;
+
+            //- The imposed total force at time t (zero if none)
+            vector externalForce(const scalar t) const;
+
+            //- Impose a total force against time
+            void setExternalForce(autoPtr<Function1<vector>>&& force)
+            {
+                externalForce_ = std::move(force);
+            }
 
 
         // The algorithm

@@ -90,10 +90,16 @@ Foam::capsuleCloud::capsuleCloud
     capsules_(settings_.newCapsules()),
     timeScheme_(membraneTimeScheme::New(*dict_)),
     coupling_(U, eta_, settings_, timings_),
+    contact_(contactModel::New(*dict_)),
+    walls_(),
+    gapCapsule_(capsules_.size(), GREAT),
+    gapWall_(capsules_.size(), GREAT),
     localVelocity_(),
     stepIndex_(0),
     restarted_(false)
 {
+    collectWallFaces();
+
     restarted_ = readState();
     if (restarted_)
     {
@@ -116,7 +122,14 @@ Foam::capsuleCloud::capsuleCloud
         << G.alpha() << ", xi " << G.xi() << ", cut-off "
         << G.cutoff() << ", local operator "
         << L.type() << " (order " << L.order()
-        << " in 1/xi), time scheme " << timeScheme_->type() << ", periods ";
+        << " in 1/xi), time scheme " << timeScheme_->type() << ", contact "
+        << contact_->type();
+    if (contact_->active())
+    {
+        Info<< " (range " << contact_->range() << ", " << walls_.areas.size()
+            << " wall faces here)";
+    }
+    Info<< ", periods ";
     if (freeSpace())
     {
         Info<< "none (free space)" << nl;
@@ -207,26 +220,6 @@ void Foam::capsuleCloud::move()
     }
 
     ++stepIndex_;
-}
-
-
-void Foam::capsuleCloud::computeForces()
-{
-    clockValue clock(true);
-    for (capsule& c : capsules_)
-    {
-        c.membrane().computeForces();
-
-        const capsuleMembrane::diagnostics& d = c.membrane().diag();
-        if (!std::isfinite(d.maxForceDensity) || !std::isfinite(d.maxTension))
-        {
-            FatalErrorInFunction
-                << "capsule " << c.name() << ": the membrane force is not "
-                << "finite at time " << mesh_.time().timeName()
-                << exit(FatalError);
-        }
-    }
-    timings_.membrane += stepTimings::lap(clock);
 }
 
 

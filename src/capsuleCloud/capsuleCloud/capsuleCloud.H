@@ -71,6 +71,12 @@ Usage
     }
     volumeCorrection    flux;   // none | flux | volume (docs/coupling.md)
     maxDilation         5;      // unstable beyond this local area ratio
+    contact                     // optional (contactModel; default none)
+    {
+        type        softRepulsion;
+        range       0.1;
+        pressure    0.5;
+    }
     pointForces                 // optional fixed regularised point forces
     {
         f0 { position (0 1.5 0); force (1 0 0); }
@@ -85,6 +91,8 @@ Usage
             law             neoHookean;
             Ca              0.3;    // or Es (one of them)
             CB              0;      // or bendingModulus (default 0)
+            force           (0 0 0);    // optional imposed total force
+                                        // (a Function1 of time)
             referenceShape  { type sphere; radius 1; }
         }
     }
@@ -92,6 +100,7 @@ Usage
 
 SourceFiles
     capsuleCloud.C
+    capsuleCloudForces.C
     capsuleCloudIO.C
     capsuleCloudChecks.C
 
@@ -109,6 +118,7 @@ SourceFiles
 #include "capsuleCloudSettings.H"
 #include "membraneTimeScheme.H"
 #include "ggemCoupling.H"
+#include "contactModel.H"
 #include "stepTimings.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -152,6 +162,16 @@ class capsuleCloud
         //- The coupling to the flow
         ggemCoupling coupling_;
 
+        //- Contact forces between membranes and with the walls
+        autoPtr<contactModel> contact_;
+
+        //- The wall faces (this processor's) for the contact forces
+        contactModel::wallFaces walls_;
+
+        //- Each capsule's smallest gap to another membrane and to a wall
+        //  at the last force evaluation (GREAT beyond twice the range)
+        scalarList gapCapsule_, gapWall_;
+
         //- u_l at each capsule's points (step 1), until u_g joins it
         PtrList<vectorField> localVelocity_;
 
@@ -169,6 +189,12 @@ class capsuleCloud
 
         //- Fatal errors for a set-up that cannot run (before any output)
         void checkSetup() const;
+
+        //- The faces of the wall patches (contact with the walls)
+        void collectWallFaces();
+
+        //- Add the imposed and the contact forces to the membranes
+        void addExternalForces();
 
 
 public:
@@ -277,6 +303,26 @@ public:
                 return timings_;
             }
 
+            //- The contact model
+            const contactModel& contact() const
+            {
+                return *contact_;
+            }
+
+            //- Each capsule's smallest distance to another membrane's points
+            //  (GREAT beyond twice the contact range, or without contact)
+            const scalarList& gapToCapsules() const
+            {
+                return gapCapsule_;
+            }
+
+            //- Each capsule's smallest distance to a wall (GREAT beyond
+            //  twice the contact range, or without contact)
+            const scalarList& gapToWalls() const
+            {
+                return gapWall_;
+            }
+
 
         // The algorithm
 
@@ -290,7 +336,8 @@ public:
             //- Step 3: move the membrane points by the time step
             void move();
 
-            //- Step 4: the force density of every membrane
+            //- Step 4: the force density of every membrane, with the
+            //  imposed forces and the contact forces
             void computeForces();
 
             //- Step 5: the sources, rho_g, and clear the wall corrections

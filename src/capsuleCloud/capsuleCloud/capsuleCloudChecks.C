@@ -40,6 +40,36 @@ namespace
         }
         return w/(4*Foam::constant::mathematical::pi);
     }
+
+    // Whether x is inside the closed surface g: the winding number, and
+    // near the surface (where its quadrature is near-singular) the side of
+    // the tangent plane at the nearest grid point
+    bool inside(const Foam::surfaceGeometry& g, const Foam::point& x)
+    {
+        if (winding(g, x) <= 0.5)
+        {
+            return false;
+        }
+        Foam::label nearest = 0;
+        Foam::scalar best = Foam::GREAT;
+        Foam::scalar A = 0;
+        for (Foam::label p = 0; p < g.size(); ++p)
+        {
+            A += g[p].w;
+            const Foam::scalar d2 = Foam::magSqr(x - g[p].x);
+            if (d2 < best)
+            {
+                best = d2;
+                nearest = p;
+            }
+        }
+        const Foam::scalar spacing = std::sqrt(A/g.size());
+        if (best > Foam::sqr(2*spacing))
+        {
+            return true;
+        }
+        return ((x - g[nearest].x) & g[nearest].n) < 0;
+    }
 }
 
 
@@ -274,6 +304,40 @@ Foam::string Foam::capsuleCloud::instability() const
         {
             return "capsule " + c.name() + ": the volume changed to "
                 + Foam::name(V/c.targetVolume()) + " times the initial";
+        }
+    }
+
+    // Two membranes crossed: a point of one inside the other (checked
+    // where their bounding boxes overlap)
+    if (capsules_.size() > 1)
+    {
+        List<pointField> x(capsules_.size());
+        List<boundBox> bb(capsules_.size());
+        forAll(capsules_, i)
+        {
+            x[i] = capsules_[i].membrane().points();
+            bb[i] = boundBox(x[i], false);
+        }
+        forAll(capsules_, i)
+        {
+            const surfaceGeometry& gi = capsules_[i].membrane().fineGeometry();
+            forAll(capsules_, j)
+            {
+                if (j == i || !bb[i].overlaps(bb[j]))
+                {
+                    continue;
+                }
+                for (const point& p : x[j])
+                {
+                    if (bb[i].contains(p) && inside(gi, p))
+                    {
+                        return "capsules " + capsules_[i].name() + " and "
+                            + capsules_[j].name() + " crossed (the point "
+                            + Foam::name(p) + " of " + capsules_[j].name()
+                            + " is inside " + capsules_[i].name() + ")";
+                    }
+                }
+            }
         }
     }
 

@@ -204,10 +204,13 @@ Foam::PtrList<Foam::capsule> Foam::capsuleCloudSettings::newCapsules() const
     {
         if (e.isDict())
         {
-            capsules.append
-            (
-                new capsule(e.keyword(), newMembrane(e.keyword(), e.dict()))
-            );
+            capsule* c =
+                new capsule(e.keyword(), newMembrane(e.keyword(), e.dict()));
+            if (e.dict().found("force"))
+            {
+                c->setExternalForce(Function1<vector>::New("force", e.dict()));
+            }
+            capsules.append(c);
         }
     }
     return capsules;

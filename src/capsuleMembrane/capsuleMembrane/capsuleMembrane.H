@@ -302,6 +302,10 @@ public:
                 return forceDensity_;
             }
 
+            //- Add external point forces (contact, an imposed force) to
+            //  those of the last computeForces, and their density
+            void addPointForces(const vectorField& F);
+
             //- A field v at the membrane points with each degree n < N of
             //  its spherical-harmonic expansion (per Cartesian component)
             //  scaled by factor[n]

@@ -267,4 +267,15 @@ Foam::scalar Foam::capsuleMembrane::strainEnergy() const
 }
 
 
+void Foam::capsuleMembrane::addPointForces(const vectorField& F)
+{
+    const surfaceGeometry& g = coarseGeometry();
+    forAll(F, p)
+    {
+        pointForces_[p] += F[p];
+        forceDensity_[p] += F[p]/g[p].w;
+    }
+}
+
+
 // ************************************************************************* //

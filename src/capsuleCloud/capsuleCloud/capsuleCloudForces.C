@@ -1,0 +1,145 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Description
+    Step 4: the membranes' own forces, the imposed forces and the contact
+    forces.
+
+\*---------------------------------------------------------------------------*/
+
+#include "capsuleCloud.H"
+#include "Time.H"
+#include "wallPolyPatch.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::capsuleCloud::collectWallFaces()
+{
+    if (!contact_->active() || freeSpace())
+    {
+        return;
+    }
+
+    DynamicList<point> centres;
+    DynamicList<vector> normals;
+    DynamicList<scalar> areas;
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    forAll(pbm, patchi)
+    {
+        if (!isA<wallPolyPatch>(pbm[patchi]))
+        {
+            continue;
+        }
+        const fvPatch& p = mesh_.boundary()[patchi];
+        const vectorField nf(p.nf());
+        forAll(p, facei)
+        {
+            centres.append(p.Cf()[facei]);
+            normals.append(-nf[facei]);     // into the fluid
+            areas.append(p.magSf()[facei]);
+        }
+    }
+    walls_.centres.transfer(centres);
+    walls_.normals.transfer(normals);
+    walls_.areas.transfer(areas);
+}
+
+
+void Foam::capsuleCloud::addExternalForces()
+{
+    const scalar t = mesh_.time().value();
+    const label n = capsules_.size();
+
+    // Nothing to add (the usual case): no work at all
+    bool imposed = false;
+    for (const capsule& c : capsules_)
+    {
+        imposed = imposed || magSqr(c.externalForce(t)) > 0;
+    }
+    if (!imposed && !contact_->active())
+    {
+        return;
+    }
+
+    List<pointField> x(n);
+    List<scalarField> w(n);
+    List<vectorField> F(n);
+    forAll(capsules_, ci)
+    {
+        const capsuleMembrane& m = capsules_[ci].membrane();
+        const surfaceGeometry& g = m.coarseGeometry();
+        x[ci] = m.points();
+        w[ci].setSize(g.size());
+        scalar A = 0;
+        forAll(w[ci], p)
+        {
+            w[ci][p] = g[p].w;
+            A += g[p].w;
+        }
+
+        // The imposed force, spread by area
+        const vector Fc(capsules_[ci].externalForce(t));
+        F[ci] = (Fc/A)*w[ci];
+    }
+
+    if (contact_->active())
+    {
+        // Between membranes: the same on every processor (all hold all
+        // capsules)
+        contact_->addMembraneForces(x, w, F, gapCapsule_);
+
+        // The walls: each processor's faces, summed
+        List<vectorField> Fw(n);
+        forAll(Fw, ci)
+        {
+            Fw[ci].setSize(x[ci].size(), Zero);
+        }
+        contact_->addWallForces(x, w, walls_, Fw, gapWall_);
+        forAll(Fw, ci)
+        {
+            Pstream::listCombineGather(Fw[ci], plusEqOp<vector>());
+            Pstream::listCombineScatter(Fw[ci]);
+            F[ci] += Fw[ci];
+        }
+        Pstream::listCombineGather(gapWall_, minEqOp<scalar>());
+        Pstream::listCombineScatter(gapWall_);
+    }
+
+    forAll(capsules_, ci)
+    {
+        capsules_[ci].membrane().addPointForces(F[ci]);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::capsuleCloud::computeForces()
+{
+    clockValue clock(true);
+    for (capsule& c : capsules_)
+    {
+        c.membrane().computeForces();
+
+        const capsuleMembrane::diagnostics& d = c.membrane().diag();
+        if (!std::isfinite(d.maxForceDensity) || !std::isfinite(d.maxTension))
+        {
+            FatalErrorInFunction
+                << "capsule " << c.name() << ": the membrane force is not "
+                << "finite at time " << mesh_.time().timeName()
+                << exit(FatalError);
+        }
+    }
+    addExternalForces();
+    timings_.membrane += stepTimings::lap(clock);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,159 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Class
+    Foam::contactModel
+
+Group
+    grpCapsuleCloud
+
+Description
+    Short-range forces that keep membranes apart and off the walls: the
+    point forces they add to the membranes (paper step 4, before the
+    global forcing), equal and opposite between two membranes, and the
+    smallest gaps, per capsule, to another membrane and to a wall.
+
+    Plain numerical kernel: the membranes as points with area weights, the
+    walls as faces (centres, unit normals into the fluid, areas); no mesh.
+
+    Selected in constant/capsuleProperties (default none):
+    \verbatim
+    contact
+    {
+        type        softRepulsion;  // none | softRepulsion
+        range       0.1;            // [length]
+        pressure    1;              // [force/area] (softRepulsion)
+    }
+    \endverbatim
+
+SourceFiles
+    contactModel.C
+    contactModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactModel_H
+#define contactModel_H
+
+#include "dictionary.H"
+#include "pointField.H"
+#include "scalarField.H"
+#include "vectorField.H"
+#include "autoPtr.H"
+#include "runTimeSelectionTables.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class contactModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class contactModel
+{
+public:
+
+    //- Wall faces: centres, unit normals into the fluid, areas
+    struct wallFaces
+    {
+        pointField centres;
+        vectorField normals;
+        scalarField areas;
+    };
+
+
+protected:
+
+    // Protected Data
+
+        //- The model's coefficients
+        const dictionary dict_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("contactModel");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            contactModel,
+            dictionary,
+            (const dictionary& dict),
+            (dict)
+        );
+
+
+    // Constructors
+
+        //- Construct from the contact dictionary
+        explicit contactModel(const dictionary& dict);
+
+
+    // Selectors
+
+        //- The model of the 'contact' sub-dictionary (none without one)
+        static autoPtr<contactModel> New(const dictionary& cloudDict);
+
+
+    //- Destructor
+    virtual ~contactModel() = default;
+
+
+    // Member Functions
+
+        //- Whether the model adds forces at all
+        virtual bool active() const = 0;
+
+        //- The distance beyond which no force acts
+        virtual scalar range() const = 0;
+
+        //- Add the forces between membranes to F (one field per membrane,
+        //  at its points x with area weights w); gap: each membrane's
+        //  smallest distance to another membrane's points (GREAT beyond
+        //  twice the range)
+        virtual void addMembraneForces
+        (
+            const UList<pointField>& x,
+            const UList<scalarField>& w,
+            UList<vectorField>& F,
+            scalarList& gap
+        ) const = 0;
+
+        //- Add the forces of the walls on the membranes to F; gap: each
+        //  membrane's smallest distance to a wall face's plane (GREAT
+        //  beyond twice the range).  In parallel each processor passes
+        //  its own faces; the caller sums F and takes the smallest gap
+        virtual void addWallForces
+        (
+            const UList<pointField>& x,
+            const UList<scalarField>& w,
+            const wallFaces& walls,
+            UList<vectorField>& F,
+            scalarList& gap
+        ) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
