@@ -93,7 +93,7 @@ Foam::functionObjects::capsuleTimeSeries::capsuleTimeSeries
 )
 :
     fvMeshFunctionObject(name, runTime, dict),
-    writeFile(mesh_, name, typeName, dict),
+    writeFile(mesh_, name),
     precision_(12),
     quantities_(),
     files_(),

@@ -12,6 +12,7 @@ License
 
 #include "capsuleMembrane.H"
 #include "capsuleMembraneGrid.H"
+#include "transform.H"
 
 #include <map>
 
@@ -64,7 +65,8 @@ std::vector<double> Foam::capsuleMembrane::shapeCoefficients
 (
     const referenceShape& shape,
     const scalar scale,
-    const point& centre
+    const point& centre,
+    const tensor& rotation
 ) const
 {
     // Sample on the fine grid, analyse, keep degree < N: the best
@@ -81,7 +83,8 @@ std::vector<double> Foam::capsuleMembrane::shapeCoefficients
             putVector
             (
                 grid.data(), np, p,
-                centre + scale*shape.position(F.theta()[i], F.phi()[j])
+                centre
+              + scale*(rotation & shape.position(F.theta()[i], F.phi()[j]))
             );
         }
     }
@@ -230,8 +233,24 @@ Foam::capsuleMembrane::capsuleMembrane
         referenceShape::New(dict.subDict("referenceShape"))
     );
 
+    // The reference shape turned so that its z axis points along
+    // 'orientation': a rigid rotation, so the reference metric and
+    // curvature (hence setReference on the unturned shape) are the same
+    tensor R(I);
+    if (dict.found("orientation"))
+    {
+        const vector axis(dict.get<vector>("orientation"));
+        if (mag(axis) < VSMALL)
+        {
+            FatalIOErrorInFunction(dict)
+                << "orientation (the direction of the reference shape's z "
+                << "axis) must not be zero" << exit(FatalIOError);
+        }
+        R = rotationTensor(vector(0, 0, 1), axis/mag(axis));
+    }
+
     setReference(shapeCoefficients(shape(), 1, Zero));
-    coeffs_ = shapeCoefficients(shape(), 1 + inflation, centre);
+    coeffs_ = shapeCoefficients(shape(), 1 + inflation, centre, R);
 
     const scalar strength = dict.getOrDefault<scalar>("filterStrength", 0);
     const label order = dict.getOrDefault<label>("filterOrder", 16);

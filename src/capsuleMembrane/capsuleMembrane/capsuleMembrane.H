@@ -57,6 +57,7 @@ Usage
     Es              1;          // surface shear modulus
     bendingModulus  0;          // E_B
     inflation       0;          // initial radius / reference radius - 1
+    orientation     (0 0 1);    // optional: the shape's z axis points along it
     filterStrength  0;          // exponential filter of the positions
     filterOrder     16;
     referenceShape  { type sphere; radius 1; }
@@ -174,12 +175,13 @@ private:
         //- Compute the reference state from its coefficients
         void setReference(const std::vector<double>& refCoeffs);
 
-        //- Coefficients of shape(theta, phi)*scale + centre, degree < N
+        //- Coefficients of centre + scale R.shape(theta, phi), degree < N
         std::vector<double> shapeCoefficients
         (
             const referenceShape& shape,
             const scalar scale,
-            const point& centre
+            const point& centre,
+            const tensor& rotation = tensor::I
         ) const;
 
         //- Check N, M

@@ -18,14 +18,26 @@ first-order theory predicts.
 With the stresslet columns (capsuleTimeSeries quantities (stresslet)), also
 S_xy/(pi eta a^3 gammaDot) and its limit Ca -> 0 (S_xy is even in Ca
 like D/Ca): the rigid sphere's 10/3 (Batchelor 1970; S = (20/3) pi eta a^3
-E), which any law reaches as the membrane stiffens.
+E), which any law reaches as the membrane stiffens; and the intrinsic
+viscosity (eta_r - 1)/phi of the suspensionStress function object, whose
+rigid-sphere limit is Einstein's 5/2.
 """
 import collections
 import csv
 import math
+import os
 import sys
 
-from ggemtools import capsules
+from ggemtools import capsules, readers
+
+
+def intrinsic_viscosity(case):
+    """(eta_r - 1)/phi at the last row of the suspensionStress function object."""
+    path = os.path.join(case, "postProcessing", "suspension", "0", "suspensionStress.dat")
+    if not os.path.exists(path):
+        return float("nan")
+    s = readers.read_time_series(path)
+    return float((s["etaRelative"][-1] - 1) / s["phi"][-1])
 
 
 def theory(law, C):
@@ -51,6 +63,7 @@ def main(cases):
             "lateChange": float(late.max() - late.min()) / D[-1],
             "SxyOverPi": float(s["Sxy"][-1] / math.pi) if "Sxy" in s else float("nan"),
             "rigidSphere": 10.0 / 3.0,
+            "intrinsicViscosity": intrinsic_viscosity(case),
         }
         rows.append(row)
         byLaw.setdefault((law, C), []).append(row)
@@ -61,22 +74,26 @@ def main(cases):
             lim = (r2 * a["DoverCa"] - b["DoverCa"]) / (r2 - 1)
             Slim = (r2 * a["SxyOverPi"] - b["SxyOverPi"]) / (r2 - 1)
             k = a["theory"]
+            Ilim = (r2 * a["intrinsicViscosity"] - b["intrinsicViscosity"]) / (r2 - 1)
             rows.append(dict(a, case="%s_C%g_limit" % (law, C), Ca=0.0, tEnd=float("nan"),
                              D=float("nan"), DoverCa=lim, error=lim / k - 1,
                              lateChange=max(a["lateChange"], b["lateChange"]),
-                             SxyOverPi=Slim))
+                             SxyOverPi=Slim, intrinsicViscosity=Ilim))
     for r in rows:
         r["stressletError"] = r["SxyOverPi"] / r["rigidSphere"] - 1
+        r["intrinsicViscosityError"] = r["intrinsicViscosity"] / 2.5 - 1
     with open("smallDeformation.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    print("%-40s %-10s %4s %6s %4s %5s %9s %8s %9s %10s %9s" % (
-        "case", "law", "C", "Ca", "N", "xi", "D/Ca", "theory", "error", "Sxy/pi", "vs 10/3"))
+    print("%-40s %-10s %4s %6s %4s %5s %9s %8s %9s %10s %9s %8s %9s" % (
+        "case", "law", "C", "Ca", "N", "xi", "D/Ca", "theory", "error", "Sxy/pi", "vs 10/3",
+        "[eta]", "vs 5/2"))
     for r in rows:
-        print("%-40s %-10s %4g %6g %4d %5g %9.5f %8.5f %+8.3f%% %10.5f %+8.3f%%" % (
+        print("%-40s %-10s %4g %6g %4d %5g %9.5f %8.5f %+8.3f%% %10.5f %+8.3f%% %8.5f %+8.3f%%" % (
             r["case"], r["law"], r["C"], r["Ca"], r["N"], r["xi"], r["DoverCa"], r["theory"],
-            100 * r["error"], r["SxyOverPi"], 100 * r["stressletError"]))
+            100 * r["error"], r["SxyOverPi"], 100 * r["stressletError"],
+            r["intrinsicViscosity"], 100 * r["intrinsicViscosityError"]))
 
 
     import matplotlib
