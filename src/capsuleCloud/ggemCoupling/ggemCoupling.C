@@ -12,6 +12,7 @@ License
 
 #include "ggemCoupling.H"
 #include "calculatedFvPatchFields.H"
+#include "localPairSum.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -36,6 +37,7 @@ Foam::ggemCoupling::ggemCoupling
     sourceForces_(),
     sourceBins_(),
     sourceBounds_(),
+    nRealSources_(0),
     // Bins of half the cut-off: a query visits 3.7 times the points within
     // the cut-off instead of 6.4 (pointBins)
     cellBins_
@@ -126,6 +128,7 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
         }
     }
     sourceBins_.reset(new pointBins(sources_, 0.5*kernel_.cutoff()));
+    nRealSources_ = pts.size();
     sourceBounds_ = boundBox(sources_, false);
 
     // rho_g = sum_i f_i g(x - x_i) at the cell centres within the cut-off
@@ -165,6 +168,19 @@ Foam::tmp<Foam::vectorField> Foam::ggemCoupling::localVelocity
         u[p] = localVelocityAt(x[p]);
     }
     return tu;
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::ggemCoupling::localVelocityAtSources
+(
+    const UList<point>& x
+) const
+{
+    if (!sourceBins_.valid())
+    {
+        return tmp<vectorField>(new vectorField(x.size(), Zero));
+    }
+    return localPairSum(kernel_, *sourceBins_, sourceForces_, nRealSources_, x);
 }
 
 

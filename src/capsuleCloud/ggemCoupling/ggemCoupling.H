@@ -101,6 +101,9 @@ class ggemCoupling
         autoPtr<pointBins> sourceBins_;
         boundBox sourceBounds_;
 
+        //- Sources before their images (membrane points, then fixed ones)
+        label nRealSources_;
+
         //- Cell centres in bins (the mesh does not move)
         autoPtr<pointBins> cellBins_;
 
@@ -211,6 +214,14 @@ public:
 
             //- u_l at the points
             tmp<vectorField> localVelocity(const UList<point>& x) const;
+
+            //- u_l at the membrane points x (the first real sources, in
+            //  their order), by symmetric pairs: half the kernel evaluations of
+            //  localVelocity there, equal to round-off
+            tmp<vectorField> localVelocityAtSources
+            (
+                const UList<point>& x
+            ) const;
 
             //- u_g interpolated at the points (parallel: each from the
             //  processor holding it); points outside the mesh give a

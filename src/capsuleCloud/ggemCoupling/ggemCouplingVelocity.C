@@ -128,7 +128,8 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
     }
     else
     {
-        u = localVelocity(x);
+        // The membrane points are the first sources (ggemCoupling::update)
+        u = localVelocityAtSources(x);
     }
 
     // The sums at each membrane's own points made its local velocity

@@ -169,6 +169,28 @@ public:
         //- Local velocity G_l(r).f (zero beyond the cut-off)
         vector localVelocity(const vector& r, const vector& f) const;
 
+        //- Both halves of a pair at once (G_l is even): ui += G_l(r).fj
+        //  and uj += G_l(r).fi, one table lookup for the two
+        inline void addLocalPair
+        (
+            const vector& r,
+            const scalar r2,
+            const vector& fj,
+            const vector& fi,
+            vector& ui,
+            vector& uj
+        ) const
+        {
+            if (r2 >= cutoff_*cutoff_)
+            {
+                return;
+            }
+            const scalar mr = std::sqrt(r2);
+            const scalar A = localA_(mr), B = localB_(mr);
+            ui += A*fj + (B*(r & fj))*r;
+            uj += A*fi + (B*(r & fi))*r;
+        }
+
         //- G_alpha: the flow of the global forcing f g_alpha, at r
         symmTensor global(const vector& r) const;
 

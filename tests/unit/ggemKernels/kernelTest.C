@@ -8,6 +8,7 @@
 #include "screenedStokeslet.H"
 #include "radialTable.H"
 #include "pointBins.H"
+#include "localPairSum.H"
 #include "mathematicalConstants.H"
 
 #include <random>
@@ -176,3 +177,58 @@ TEST_CASE("pointBins: the neighbours are those of brute force, any bin size", "[
 
 
 // ************************************************************************* //
+
+
+TEST_CASE("localPairSum: the symmetric pair sum equals the one-sided sum, images included", "[kernels]")
+{
+    // 300 points in a 4 x 4 x 4 box periodic in x and z (cut-off 2 spans
+    // half of it), with their images by -+4 in x and z, and two fixed
+    // sources that are not targets
+    const screenedStokeslet G(1.0, 1.0, 3.0, 2.0);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u01(0, 1);
+    const label nTargets = 300, nReal = 302;
+    pointField real(nReal);
+    vectorField f(nReal);
+    forAll(real, i)
+    {
+        real[i] = point(4*u01(rng), 4*u01(rng), 4*u01(rng));
+        f[i] = vector(u01(rng) - 0.5, u01(rng) - 0.5, u01(rng) - 0.5);
+    }
+    DynamicList<point> sources;
+    DynamicList<vector> forces;
+    for (const scalar sx : {0.0, -4.0, 4.0})
+    {
+        for (const scalar sz : {0.0, -4.0, 4.0})
+        {
+            forAll(real, i)
+            {
+                sources.append(real[i] + vector(sx, 0, sz));
+                forces.append(f[i]);
+            }
+        }
+    }
+    const pointBins bins(sources, 1.0);
+    const pointField x(SubList<point>(real, nTargets));
+    const vectorField pair(localPairSum(G, bins, forces, nReal, x));
+
+    double err = 0, size = 0;
+    forAll(x, i)
+    {
+        vector one(Zero);
+        bins.forNeighbours
+        (
+            x[i],
+            G.cutoff(),
+            [&](const label j, const vector& r, const scalar)
+            {
+                one += G.localVelocity(r, forces[j]);
+            }
+        );
+        err = std::max(err, double(mag(pair[i] - one)));
+        size = std::max(size, double(mag(one)));
+    }
+    INFO("max difference " << err << " of " << size);
+    CHECK(size > 0);
+    CHECK(err < 1e-13*size);
+}

@@ -1,0 +1,56 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "localPairSum.H"
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+Foam::tmp<Foam::vectorField> Foam::localPairSum
+(
+    const screenedStokeslet& G,
+    const pointBins& bins,
+    const UList<vector>& sourceForces,
+    const label nReal,
+    const UList<point>& x
+)
+{
+    const label nTargets = x.size();
+    tmp<vectorField> tu(new vectorField(nTargets, Zero));
+    vectorField& u = tu.ref();
+    for (label i = 0; i < nTargets; ++i)
+    {
+        const vector& fi = sourceForces[i];
+        vector ui(Zero);
+        bins.forNeighbours
+        (
+            x[i],
+            G.cutoff(),
+            [&](const label j, const vector& r, const scalar r2)
+            {
+                const label k = j % nReal;
+                if (k == i || k >= nTargets)
+                {
+                    ui += G.localVelocity(r, sourceForces[j]);
+                }
+                else if (k > i)
+                {
+                    G.addLocalPair(r, r2, sourceForces[j], fi, ui, u[k]);
+                }
+            }
+        );
+        u[i] += ui;
+    }
+    return tu;
+}
+
+
+// ************************************************************************* //

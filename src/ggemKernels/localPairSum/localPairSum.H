@@ -1,0 +1,67 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Function
+    Foam::localPairSum
+
+Group
+    grpGgemKernels
+
+Description
+    The local velocity u_i = sum_j G_l(x_i - y_j).f_j at the first nTargets
+    of nReal real source points from all sources y_j (the real ones and
+    their periodic images, stored image-major: source j is real point
+    j % nReal moved by a period), by symmetric pairs: the pair (i, image of
+    k by s) and its mirror (k, image of i by -s) share G_l(r) (G_l is even),
+    so each is evaluated once, from the lower index; sources beyond
+    nTargets (fixed point forces) and a point's own images are summed
+    one-sided.  The result equals the one-sided sum to round-off with half
+    the kernel evaluations, provided the image set holds the mirror of
+    every image within the cut-off of a target (true of
+    periodicLattice::shifts).
+
+    Plain numerical kernel: no mesh.
+
+SourceFiles
+    localPairSum.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef localPairSum_H
+#define localPairSum_H
+
+#include "screenedStokeslet.H"
+#include "pointBins.H"
+#include "vectorField.H"
+#include "tmp.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+//- u_l at the targets x (the first x.size() real sources, in their order)
+//  from the sources in bins with their forces; nReal real sources
+tmp<vectorField> localPairSum
+(
+    const screenedStokeslet& G,
+    const pointBins& bins,
+    const UList<vector>& sourceForces,
+    const label nReal,
+    const UList<point>& x
+);
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
