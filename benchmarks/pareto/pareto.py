@@ -67,7 +67,12 @@ SCENES = {
         "base": "Ca 0.15; endTime 16;",
         "variants": variants([
             ("default", ""),
-            ("finest", "cellsPerA 6; alpha 2; N 20; M 40; xi 5; globalTolerance 1e-6;"),
+            # converged in N and xi on the default mesh (the local operator's
+            # error is fifth order in 1/xi: N 24, xi 6 carries none of the
+            # default's); the mesh variants below are measured against it
+            # at the default mesh, so their error omits the mesh's own
+            ("finest", "N 24; M 48; xi 6; globalTolerance 1e-6;"),
+            ("finestMesh", "cellsPerA 6; alpha 2; N 20; M 40; xi 5; globalTolerance 1e-6;"),
             ("cellsPerA3_alpha1.5", "cellsPerA 3; alpha 1.5;"),
             ("cellsPerA2_alpha1", "cellsPerA 2; alpha 1;"),
             ("alpha1.5", "alpha 1.5;"),
