@@ -20,7 +20,7 @@ import numpy as np
 
 from ggemtools import bench, capsules
 
-PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solve")
+PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solve", "checks")
 
 
 def main(lengths):

@@ -307,7 +307,8 @@ void Foam::capsuleCloud::reportTimings(const scalar globalSolveTime)
         << ", wall " << 1e3*(t.wall - last.wall)
         << ", interpolation " << 1e3*(t.interpolation - last.interpolation)
         << ", global solve " << 1e3*globalSolveTime
-        << ", output " << 1e3*(t.output - last.output) << endl;
+        << ", output " << 1e3*(t.output - last.output)
+        << ", checks " << 1e3*(t.checks - last.checks) << endl;
     reported_ = timings_;
 }
 

@@ -190,6 +190,9 @@ class capsuleCloud
         //- Fatal errors for a set-up that cannot run (before any output)
         void checkSetup() const;
 
+        //- The first problem of the current state (instability())
+        string findInstability() const;
+
         //- The faces of the wall patches (contact with the walls)
         void collectWallFaces();
 

@@ -264,6 +264,15 @@ void Foam::capsuleCloud::checkSetup() const
 
 Foam::string Foam::capsuleCloud::instability() const
 {
+    clockValue clock(true);
+    const string problem(findInstability());
+    timings_.checks += clock.elapsed();
+    return problem;
+}
+
+
+Foam::string Foam::capsuleCloud::findInstability() const
+{
     for (const capsule& c : capsules_)
     {
         const capsuleMembrane& m = c.membrane();

@@ -43,6 +43,7 @@ struct stepTimings
     scalar wall = 0;            //!< u_l at the boundary faces
     scalar interpolation = 0;   //!< u_g at the membrane points
     scalar output = 0;          //!< state, U + u_l
+    scalar checks = 0;          //!< the stability checks of each step
 
     //- Seconds since a clock value, and restart it
     static scalar lap(clockValue& c)

@@ -19,7 +19,8 @@ import numpy as np
 
 from ggemtools import capsules, project_dir
 
-PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solve", "output")
+PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solve", "output",
+         "checks")
 
 
 def project():
