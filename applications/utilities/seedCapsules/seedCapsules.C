@@ -31,9 +31,11 @@ Description
     }
     \endverbatim
 
-    A fraction it cannot reach in maxAttempts tries is a fatal error naming
-    the fraction it reached (random sequential addition of spheres jams
-    near 0.38).
+    Random sequential addition jams (near 0.28 in a walled box, 0.38 in
+    bulk); beyond it the missing capsules are placed at random and the
+    overlaps relaxed pairwise until none is left (relax yes, the default).
+    A fraction it cannot reach either way is a fatal error naming the
+    fraction reached.
 
 Usage
     system/seedCapsulesDict:
@@ -43,7 +45,9 @@ Usage
     seed            1;
     gap             0.1;        // least gap between bounding spheres
     randomOrientation yes;      // the shape's z axis uniformly on the sphere
-    maxAttempts     100000;
+    maxAttempts     100000;     // of random sequential addition
+    relax           yes;        // then place the rest and relax overlaps
+    maxSweeps       2000;
     prefix          c;          // capsule names c0, c1, ...
     template
     {
@@ -217,6 +221,90 @@ int main(int argc, char *argv[])
             e = vector(s*std::cos(phi), s*std::sin(phi), z);
         }
         axes.append(e);
+    }
+
+    // Beyond what random sequential addition reaches (it jams near 0.28
+    // in a walled box, 0.38 in bulk): the missing capsules at random
+    // positions, then overlaps relaxed by moving each pair apart along its
+    // line of centres until none is left (a random loose packing)
+    label sweeps = 0;
+    if (centres.size() < nTarget && dict.getOrDefault<bool>("relax", true))
+    {
+        const label nRsa = centres.size();
+        while (centres.size() < nTarget)
+        {
+            centres.append
+            (
+                box[0] + R*vector::one
+              + cmptMultiply(span, rng.sample01<vector>())
+            );
+            axes.append(vector(0, 0, 1));
+            if (randomOrientation)
+            {
+                const scalar z = 2*rng.sample01<scalar>() - 1;
+                const scalar phi =
+                    constant::mathematical::twoPi*rng.sample01<scalar>();
+                const scalar s = std::sqrt(max(1 - z*z, scalar(0)));
+                axes.last() = vector(s*std::cos(phi), s*std::sin(phi), z);
+            }
+        }
+        const label maxSweeps = dict.getOrDefault<label>("maxSweeps", 2000);
+        const point lo(box[0] + R*vector::one);
+        const point hi(box[1] - R*vector::one);
+        // Overlaps below 1e-6 of the distance are round-off of the pushes
+        const scalar tolerance = 1e-6*minDistance;
+        bool overlap = true;
+        scalar worst = 0;
+        while (overlap && sweeps < maxSweeps)
+        {
+            ++sweeps;
+            overlap = false;
+            worst = 0;
+            forAll(centres, i)
+            {
+                for (label j = i + 1; j < centres.size(); ++j)
+                {
+                    vector d(centres[j] - centres[i]);
+                    const scalar md = mag(d);
+                    const scalar o = minDistance - md;
+                    if (o > tolerance)
+                    {
+                        overlap = true;
+                        worst = max(worst, o);
+                        const vector e
+                        (
+                            md > VSMALL ? d/md : vector(1, 0, 0)
+                        );
+                        centres[i] -= 0.51*o*e;
+                        centres[j] += 0.51*o*e;
+                    }
+                }
+            }
+            for (point& x : centres)
+            {
+                x = max(lo, min(hi, x));
+            }
+        }
+        bool inside = true;
+        for (const point& x : centres)
+        {
+            inside = inside && mesh.findCell(x) >= 0;
+        }
+        if (overlap || !inside)
+        {
+            FatalIOErrorInFunction(dict)
+                << "volumeFraction " << fraction << " not reached: random "
+                << "sequential addition placed " << nRsa << " of " << nTarget
+                << " capsules (volume fraction " << nRsa*V1/boxVolume
+                << ") and " << sweeps << " sweeps (maxSweeps) of overlap "
+                << "relaxation left " << (overlap ? "overlaps (the largest "
+                   + Foam::name(worst) + ")" : "a centre outside the mesh")
+                << ". Lower volumeFraction or gap, or "
+                << "enlarge the box" << exit(FatalIOError);
+        }
+        Info<< "Random sequential addition placed " << nRsa << "; "
+            << nTarget - nRsa << " more placed at random and the overlaps "
+            << "relaxed in " << sweeps << " sweeps" << endl;
     }
 
     const scalar reached = centres.size()*V1/boxVolume;
