@@ -201,17 +201,38 @@ void Foam::capsule::readState(const dictionary& s)
 void Foam::capsule::writeState(Ostream& os) const
 {
     const capsuleMembrane& m = *membrane_;
+    const std::vector<double>& coeffs = m.coefficients();
+    const scalarList c(coeffs.begin(), coeffs.end());
+    const List<vector> u0(velocity0_);
+
+    // In binary the lists carry their type (List<scalar>, List<vector>): a
+    // dictionary reads binary data only as such compound tokens
+    const bool binary = (os.format() == IOstream::BINARY);
+
     os.beginBlock(name_);
     os.writeEntry("N", m.N());
-    const std::vector<double>& coeffs = m.coefficients();
-    os.writeEntry("coefficients", scalarList(coeffs.begin(), coeffs.end()));
+    if (binary)
+    {
+        c.writeEntry("coefficients", os);
+    }
+    else
+    {
+        os.writeEntry("coefficients", c);
+    }
     os.writeEntry("targetVolume", targetVolume_);
     os.writeEntry("volumeCorrected", volumeCorrected_);
     os.writeEntry("periodShift", periodShift_);
     os.writeEntry("hasVelocity0", hasVelocity0_);
     if (hasVelocity0_)
     {
-        os.writeEntry("velocity0", velocity0_);
+        if (binary)
+        {
+            u0.writeEntry("velocity0", os);
+        }
+        else
+        {
+            os.writeEntry("velocity0", velocity0_);
+        }
     }
     os.endBlock();
 }

@@ -43,23 +43,24 @@ bool Foam::capsuleCloud::readState()
         return false;
     }
 
-    autoPtr<IFstream> isPtr(new IFstream(stateFile));
-    if (!isPtr->good())
+    IFstream is(stateFile);
+    if (!is.good())
     {
         FatalErrorInFunction
             << "cannot read the capsule state " << stateFile
             << exit(FatalError);
     }
-    dictionary state(isPtr());
 
-    // A state written in binary (writeFormat binary) is read again in that
-    // format: the header is the same in both
-    const dictionary header(state.subOrEmptyDict("FoamFile"));
-    if (header.getOrDefault<word>("format", "ascii") == "binary")
+    // The header sets the stream's format (ascii or binary, as writeFormat
+    // wrote it); then the entries
+    IOobject header(*this);
+    if (!header.readHeader(is))
     {
-        isPtr.reset(new IFstream(stateFile, IOstream::BINARY));
-        state = dictionary(isPtr());
+        FatalErrorInFunction
+            << "the capsule state " << stateFile << " has no FoamFile header"
+            << exit(FatalError);
     }
+    const dictionary state(is);
 
     stepIndex_ = state.getOrDefault<label>("timeIndex", 0);
 
