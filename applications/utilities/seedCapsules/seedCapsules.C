@@ -185,6 +185,20 @@ int main(int argc, char *argv[])
         << endl;
 
     Random rng(seed);
+
+    // A uniform direction on the sphere (the shape's axis), or z
+    const auto randomAxis = [&rng, randomOrientation]()
+    {
+        if (!randomOrientation)
+        {
+            return vector(0, 0, 1);
+        }
+        const scalar z = 2*rng.sample01<scalar>() - 1;
+        const scalar phi = constant::mathematical::twoPi*rng.sample01<scalar>();
+        const scalar s = std::sqrt(max(1 - z*z, scalar(0)));
+        return vector(s*std::cos(phi), s*std::sin(phi), z);
+    };
+
     DynamicList<point> centres;
     DynamicList<vector> axes;
     const scalar minDistance = 2*R + gap;
@@ -210,17 +224,7 @@ int main(int argc, char *argv[])
             continue;
         }
         centres.append(x);
-
-        // A uniform direction on the sphere
-        vector e(0, 0, 1);
-        if (randomOrientation)
-        {
-            const scalar z = 2*rng.sample01<scalar>() - 1;
-            const scalar phi = constant::mathematical::twoPi*rng.sample01<scalar>();
-            const scalar s = std::sqrt(max(1 - z*z, scalar(0)));
-            e = vector(s*std::cos(phi), s*std::sin(phi), z);
-        }
-        axes.append(e);
+        axes.append(randomAxis());
     }
 
     // Beyond what random sequential addition reaches (it jams near 0.28
@@ -238,15 +242,7 @@ int main(int argc, char *argv[])
                 box[0] + R*vector::one
               + cmptMultiply(span, rng.sample01<vector>())
             );
-            axes.append(vector(0, 0, 1));
-            if (randomOrientation)
-            {
-                const scalar z = 2*rng.sample01<scalar>() - 1;
-                const scalar phi =
-                    constant::mathematical::twoPi*rng.sample01<scalar>();
-                const scalar s = std::sqrt(max(1 - z*z, scalar(0)));
-                axes.last() = vector(s*std::cos(phi), s*std::sin(phi), z);
-            }
+            axes.append(randomAxis());
         }
         const label maxSweeps = dict.getOrDefault<label>("maxSweeps", 2000);
         const point lo(box[0] + R*vector::one);

@@ -58,12 +58,14 @@ void Foam::capsuleCloud::addExternalForces()
     const label n = capsules_.size();
 
     // Nothing to add (the usual case): no work at all
-    bool imposed = false;
-    for (const capsule& c : capsules_)
+    List<vector> imposed(n);
+    bool anyImposed = false;
+    forAll(capsules_, ci)
     {
-        imposed = imposed || magSqr(c.externalForce(t)) > 0;
+        imposed[ci] = capsules_[ci].externalForce(t);
+        anyImposed = anyImposed || magSqr(imposed[ci]) > 0;
     }
-    if (!imposed && !contact_->active())
+    if (!anyImposed && !contact_->active())
     {
         return;
     }
@@ -71,6 +73,7 @@ void Foam::capsuleCloud::addExternalForces()
     List<pointField> x(n);
     List<scalarField> w(n);
     List<vectorField> F(n);
+    labelList offset(n + 1, 0);
     forAll(capsules_, ci)
     {
         const capsuleMembrane& m = capsules_[ci].membrane();
@@ -83,10 +86,10 @@ void Foam::capsuleCloud::addExternalForces()
             w[ci][p] = g[p].w;
             A += g[p].w;
         }
+        offset[ci + 1] = offset[ci] + g.size();
 
         // The imposed force, spread by area
-        const vector Fc(capsules_[ci].externalForce(t));
-        F[ci] = (Fc/A)*w[ci];
+        F[ci] = (imposed[ci]/A)*w[ci];
     }
 
     if (contact_->active())
@@ -95,18 +98,23 @@ void Foam::capsuleCloud::addExternalForces()
         // capsules)
         contact_->addMembraneForces(x, w, F, gapCapsule_);
 
-        // The walls: each processor's faces, summed
+        // The walls: each processor's faces, summed in one exchange
         List<vectorField> Fw(n);
         forAll(Fw, ci)
         {
             Fw[ci].setSize(x[ci].size(), Zero);
         }
         contact_->addWallForces(x, w, walls_, Fw, gapWall_);
+        vectorField all(offset.last());
         forAll(Fw, ci)
         {
-            Pstream::listCombineGather(Fw[ci], plusEqOp<vector>());
-            Pstream::listCombineScatter(Fw[ci]);
-            F[ci] += Fw[ci];
+            SubList<vector>(all, Fw[ci].size(), offset[ci]) = Fw[ci];
+        }
+        Pstream::listCombineGather(all, plusEqOp<vector>());
+        Pstream::listCombineScatter(all);
+        forAll(F, ci)
+        {
+            F[ci] += SubList<vector>(all, F[ci].size(), offset[ci]);
         }
         Pstream::listCombineGather(gapWall_, minEqOp<scalar>());
         Pstream::listCombineScatter(gapWall_);

@@ -65,28 +65,6 @@ Foam::ggemCoupling::ggemCoupling
 {}
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-Foam::vector Foam::ggemCoupling::localVelocityAt(const point& x) const
-{
-    vector u(Zero);
-    if (sourceBins_.valid())
-    {
-        const screenedStokeslet& G = kernel_;
-        sourceBins_->forNeighbours
-        (
-            x,
-            G.cutoff(),
-            [&](const label i, const vector& r, const scalar)
-            {
-                u += G.localVelocity(r, sourceForces_[i]);
-            }
-        );
-    }
-    return u;
-}
-
-
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
@@ -153,21 +131,6 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
     timings_.spreading += stepTimings::lap(clock);
 
     wallCorrectionValid_ = false;
-}
-
-
-Foam::tmp<Foam::vectorField> Foam::ggemCoupling::localVelocity
-(
-    const UList<point>& x
-) const
-{
-    tmp<vectorField> tu(new vectorField(x.size()));
-    vectorField& u = tu.ref();
-    forAll(x, p)
-    {
-        u[p] = localVelocityAt(x[p]);
-    }
-    return tu;
 }
 
 

@@ -128,9 +128,6 @@ class ggemCoupling
         //  closed domain (every boundary of U fixes the value)
         void computeWallCorrections() const;
 
-        //- Sum of G_l(x - x_i).f_i over the sources near x
-        vector localVelocityAt(const point& x) const;
-
         //- The smoothed tangential density J^(-1/2) P S[P J^(1/2) f] of a
         //  membrane's force density (the local operator's input)
         tmp<vectorField> tangentialDensity(const capsuleMembrane& m) const;
@@ -212,12 +209,9 @@ public:
 
         // Velocities at arbitrary points
 
-            //- u_l at the points
-            tmp<vectorField> localVelocity(const UList<point>& x) const;
-
             //- u_l at the membrane points x (the first real sources, in
-            //  their order), by symmetric pairs: half the kernel evaluations of
-            //  localVelocity there, equal to round-off
+            //  their order), by symmetric pairs (localPairSum): half the kernel
+            //  evaluations of the one-sided sum, equal to it to round-off
             tmp<vectorField> localVelocityAtSources
             (
                 const UList<point>& x

@@ -34,7 +34,8 @@ void Foam::functionObjects::capsuleTimeSeries::createFiles
 )
 {
     const capsuleCloudSettings& s = cloud.settings();
-    const capsuleCloudSettings::unitsSI SI(s.SI(cloud.capsules()));
+    SI_ = s.SI(cloud.capsules());
+    const capsuleCloudSettings::unitsSI& SI = SI_;
 
     files_.setSize(cloud.capsules().size());
     forAll(cloud.capsules(), ci)
@@ -97,6 +98,7 @@ Foam::functionObjects::capsuleTimeSeries::capsuleTimeSeries
     precision_(12),
     quantities_(),
     files_(),
+    SI_(),
     lastIndex_(-1),
     warned_(false)
 {
@@ -167,7 +169,7 @@ bool Foam::functionObjects::capsuleTimeSeries::execute()
     }
 
     const capsuleCloudSettings& s = cc.settings();
-    const capsuleCloudSettings::unitsSI SI(s.SI(cc.capsules()));
+    const capsuleCloudSettings::unitsSI& SI = SI_;
     const scalar time = runTime.value();
 
     DynamicList<scalar> extra;

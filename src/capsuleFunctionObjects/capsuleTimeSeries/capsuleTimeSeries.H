@@ -61,6 +61,7 @@ SourceFiles
 #include "fvMeshFunctionObject.H"
 #include "writeFile.H"
 #include "capsuleQuantity.H"
+#include "capsuleCloudSettings.H"
 #include "OFstream.H"
 #include "PtrList.H"
 
@@ -93,6 +94,9 @@ class capsuleTimeSeries
 
         //- One file per capsule (master)
         PtrList<OFstream> files_;
+
+        //- The SI scales of the output (set with the files)
+        capsuleCloudSettings::unitsSI SI_;
 
         //- Time index of the last row written (-1: none)
         label lastIndex_;

@@ -71,10 +71,12 @@ def main(cases):
         if len(rs) == 2:
             (a, b) = sorted(rs, key=lambda r: r["Ca"])
             r2 = (b["Ca"] / a["Ca"]) ** 2
-            lim = (r2 * a["DoverCa"] - b["DoverCa"]) / (r2 - 1)
-            Slim = (r2 * a["SxyOverPi"] - b["SxyOverPi"]) / (r2 - 1)
+
+            def limit(key):
+                # y = y0 + c Ca^2 through the two points, at Ca = 0
+                return (r2 * a[key] - b[key]) / (r2 - 1)
+            lim, Slim, Ilim = limit("DoverCa"), limit("SxyOverPi"), limit("intrinsicViscosity")
             k = a["theory"]
-            Ilim = (r2 * a["intrinsicViscosity"] - b["intrinsicViscosity"]) / (r2 - 1)
             rows.append(dict(a, case="%s_C%g_limit" % (law, C), Ca=0.0, tEnd=float("nan"),
                              D=float("nan"), DoverCa=lim, error=lim / k - 1,
                              lateChange=max(a["lateChange"], b["lateChange"]),

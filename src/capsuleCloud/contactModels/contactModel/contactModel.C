@@ -21,12 +21,4 @@ namespace Foam
 }
 
 
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::contactModel::contactModel(const dictionary& dict)
-:
-    dict_(dict)
-{}
-
-
 // ************************************************************************* //

@@ -71,14 +71,6 @@ public:
     };
 
 
-protected:
-
-    // Protected Data
-
-        //- The model's coefficients
-        const dictionary dict_;
-
-
 public:
 
     //- Runtime type information
@@ -99,8 +91,10 @@ public:
 
     // Constructors
 
-        //- Construct from the contact dictionary
-        explicit contactModel(const dictionary& dict);
+        //- Construct from the contact dictionary (each model reads its
+        //  own coefficients)
+        explicit contactModel(const dictionary&)
+        {}
 
 
     // Selectors
