@@ -41,6 +41,7 @@ Foam::capsule::capsule
     volumeFlux_(0),
     periodShift_(Zero),
     externalForce_(),
+    viscosityRatio_(1),
     lastGood_(),
     lastGoodVelocity0_(),
     lastGoodHasVelocity0_(false)

@@ -105,6 +105,9 @@ private:
         //  none), spread over the membrane by area
         autoPtr<Function1<vector>> externalForce_;
 
+        //- Viscosity of the inside / viscosity outside (1: the same)
+        scalar viscosityRatio_;
+
         //- The state before the last step (the graceful stop)
         std::vector<double> lastGood_;
         vectorField lastGoodVelocity0_;
@@ -172,6 +175,17 @@ public:
             void setExternalForce(autoPtr<Function1<vector>>&& force)
             {
                 externalForce_ = std::move(force);
+            }
+
+            //- Viscosity inside / outside, lambda
+            scalar viscosityRatio() const
+            {
+                return viscosityRatio_;
+            }
+
+            void setViscosityRatio(const scalar lambda)
+            {
+                viscosityRatio_ = lambda;
             }
 
 

@@ -91,6 +91,12 @@ Foam::capsuleCloud::capsuleCloud
     timeScheme_(membraneTimeScheme::New(*dict_)),
     coupling_(U, eta_, settings_, timings_),
     contact_(contactModel::New(*dict_)),
+    contrast_
+    (
+        dict_->subOrEmptyDict("viscosityContrast"),
+        settings_.freeSpace() ? List<vector>() : coupling_.lattice().periods()
+    ),
+    contrastProblem_(),
     walls_(),
     gapCapsule_(capsules_.size(), GREAT),
     gapWall_(capsules_.size(), GREAT),
@@ -110,6 +116,7 @@ Foam::capsuleCloud::capsuleCloud
     wallFaceSize_(0),
     wallFaceBins_()
 {
+    coupling_.attachViscosityContrast(contrast_);
     collectWallFaces();
 
     // The outlets: patches of the mesh, by name
@@ -166,6 +173,7 @@ Foam::capsuleCloud::capsuleCloud
         Info<< "    " << c.name() << ": N " << m.N() << ", M " << m.M()
             << ", " << m.law().type() << " Es " << m.law().Es()
             << ", bending modulus " << m.bendingModulus()
+            << ", viscosity ratio " << c.viscosityRatio()
             << ", " << m.nPoints() << " points" << nl;
     }
     if (moving())
@@ -217,7 +225,37 @@ void Foam::capsuleCloud::addGlobalVelocity()
                 << " volume flux of u_l " << ql << ", of u_g " << qg << endl;
         }
         u += ug[ci];
-        capsules_[ci].setVelocity(std::move(u), settings_.volumeCorrection());
+    }
+
+    // Viscosity contrast: u_1 = u_l + u_g is the right-hand side of the
+    // boundary-integral equation for the membrane velocity
+    if (viscosityContrast::needed(capsules_))
+    {
+        clockValue clock(true);
+        const restartedGMRES::result r =
+            contrast_.solve(capsules_, localVelocity_);
+        timings_.contrast += clock.elapsed();
+        Info<< "viscosityContrast: GMRES " << r.iterations
+            << " iterations, residual " << r.residual << endl;
+        if (!r.converged || !std::isfinite(r.residual))
+        {
+            contrastProblem_ =
+                "the boundary-integral equation of the viscosity contrast "
+                "did not converge: residual " + Foam::name(r.residual)
+              + " after " + Foam::name(label(r.iterations)) + " iterations"
+                " (viscosityContrast: tolerance "
+              + Foam::name(contrast_.tolerance()) + ", maxIterations "
+              + Foam::name(contrast_.maxIterations()) + ")";
+        }
+    }
+
+    forAll(capsules_, ci)
+    {
+        capsules_[ci].setVelocity
+        (
+            std::move(localVelocity_[ci]),
+            settings_.volumeCorrection()
+        );
     }
     localVelocity_.clear();
 }
@@ -298,6 +336,9 @@ Foam::scalar Foam::capsuleCloud::stableTimeStep() const
     {
         const capsuleMembrane& m = c.membrane();
         const scalar K = max(m.law().Es(), m.law().arealModulus());
+        // A viscosity ratio scales the mobility of the short modes by
+        // 2/(1 + lambda) (the interface between eta and lambda eta)
+        const scalar mobilityFactor = 2/(1 + c.viscosityRatio());
         const scalar EB = m.bendingModulus();
         const scalar kMax =
             constant::mathematical::pi
@@ -310,7 +351,8 @@ Foam::scalar Foam::capsuleCloud::stableTimeStep() const
                *(
                     std::exp(-k*k/(4*xi*xi))/(4*eta_*k)
                   + L.correctionMobility(k)
-                );
+                )
+               *mobilityFactor;
             lambdaMax = max(lambdaMax, lambda);
         }
     }
@@ -330,7 +372,8 @@ void Foam::capsuleCloud::reportTimings(const scalar globalSolveTime)
         << ", interpolation " << 1e3*(t.interpolation - last.interpolation)
         << ", global solve " << 1e3*globalSolveTime
         << ", output " << 1e3*(t.output - last.output)
-        << ", checks " << 1e3*(t.checks - last.checks) << endl;
+        << ", checks " << 1e3*(t.checks - last.checks)
+        << ", contrast " << 1e3*(t.contrast - last.contrast) << endl;
     reported_ = timings_;
 }
 

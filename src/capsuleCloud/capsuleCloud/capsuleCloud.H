@@ -120,6 +120,7 @@ SourceFiles
 #include "capsuleCloudSettings.H"
 #include "membraneTimeScheme.H"
 #include "ggemCoupling.H"
+#include "viscosityContrast.H"
 #include "contactModel.H"
 #include "capsuleRelease.H"
 #include "stepTimings.H"
@@ -167,6 +168,12 @@ class capsuleCloud
 
         //- Contact forces between membranes and with the walls
         autoPtr<contactModel> contact_;
+
+        //- The boundary-integral equation of capsules with viscosityRatio
+        //  != 1 (idle while every capsule has 1), and the failure of its
+        //  last solve (empty: none)
+        viscosityContrast contrast_;
+        string contrastProblem_;
 
         //- The wall faces (this processor's) for the contact forces
         contactModel::wallFaces walls_;

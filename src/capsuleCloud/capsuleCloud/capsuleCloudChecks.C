@@ -273,6 +273,11 @@ Foam::string Foam::capsuleCloud::instability() const
 
 Foam::string Foam::capsuleCloud::findInstability() const
 {
+    if (!contrastProblem_.empty())
+    {
+        return contrastProblem_;
+    }
+
     for (const capsule& c : capsules_)
     {
         const capsuleMembrane& m = c.membrane();

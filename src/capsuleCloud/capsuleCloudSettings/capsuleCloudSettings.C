@@ -232,6 +232,32 @@ Foam::label Foam::capsuleCloudSettings::openPatch
 }
 
 
+Foam::autoPtr<Foam::capsule> Foam::capsuleCloudSettings::newCapsule
+(
+    const word& name,
+    const dictionary& capsuleDict
+) const
+{
+    autoPtr<capsule> c(new capsule(name, newMembrane(name, capsuleDict)));
+    if (capsuleDict.found("force"))
+    {
+        c->setExternalForce(Function1<vector>::New("force", capsuleDict));
+    }
+
+    const scalar lambda =
+        capsuleDict.getOrDefault<scalar>("viscosityRatio", 1);
+    if (!(lambda > 0) || !std::isfinite(lambda))
+    {
+        FatalIOErrorInFunction(capsuleDict)
+            << "capsule " << name << ": viscosityRatio (inside / outside "
+            << "viscosity) must be positive and finite, got " << lambda
+            << exit(FatalIOError);
+    }
+    c->setViscosityRatio(lambda);
+    return c;
+}
+
+
 Foam::PtrList<Foam::capsule> Foam::capsuleCloudSettings::newCapsules() const
 {
     PtrList<capsule> capsules;
@@ -239,13 +265,7 @@ Foam::PtrList<Foam::capsule> Foam::capsuleCloudSettings::newCapsules() const
     {
         if (e.isDict())
         {
-            capsule* c =
-                new capsule(e.keyword(), newMembrane(e.keyword(), e.dict()));
-            if (e.dict().found("force"))
-            {
-                c->setExternalForce(Function1<vector>::New("force", e.dict()));
-            }
-            capsules.append(c);
+            capsules.append(newCapsule(e.keyword(), e.dict()).ptr());
         }
     }
     return capsules;

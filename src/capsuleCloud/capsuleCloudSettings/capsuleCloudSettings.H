@@ -231,6 +231,14 @@ public:
             const dictionary& capsuleDict
         ) const;
 
+        //- One capsule from its dictionary (the capsules' and the release
+        //  template's): membrane, imposed force, viscosityRatio
+        autoPtr<capsule> newCapsule
+        (
+            const word& name,
+            const dictionary& capsuleDict
+        ) const;
+
         //- The SI scales, with the first capsule's Es (inactive without
         //  an SI dictionary or capsules)
         unitsSI SI(const PtrList<capsule>& capsules) const;

@@ -172,10 +172,7 @@ Foam::autoPtr<Foam::capsule> Foam::capsuleRelease::newCapsule
 {
     dictionary d(template_);
     d.add("centre", c);
-    return autoPtr<capsule>
-    (
-        new capsule(name, settings_.newMembrane(name, d))
-    );
+    return settings_.newCapsule(name, d);
 }
 
 

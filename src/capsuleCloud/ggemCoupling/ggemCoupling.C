@@ -73,7 +73,8 @@ Foam::ggemCoupling::ggemCoupling
     faceBins_(U.mesh().boundary().size()),
     wallCorrectionValid_(false),
     forcingName_(),
-    timings_(timings)
+    timings_(timings),
+    contrast_(nullptr)
 {
     if (distributed_)
     {

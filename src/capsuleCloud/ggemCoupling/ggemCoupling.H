@@ -70,6 +70,7 @@ SourceFiles
 #include "surfaceProjection.H"
 #include "periodicLattice.H"
 #include "stepTimings.H"
+#include "viscosityContrast.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -154,6 +155,10 @@ class ggemCoupling
 
         //- Time spent per part
         stepTimings& timings_;
+
+        //- The viscosity contrast, whose double layers the wall correction
+        //  includes (nullptr: none attached)
+        const viscosityContrast* contrast_;
 
 
     // Private Member Functions
@@ -300,6 +305,13 @@ public:
             void attachForcing(const word& name) const
             {
                 forcingName_ = name;
+            }
+
+            //- The capsules' viscosity contrast (their double layers join
+            //  the wall correction)
+            void attachViscosityContrast(const viscosityContrast& vc)
+            {
+                contrast_ = &vc;
             }
 
             //- The fvOption that adds rho_g (empty: none)

@@ -20,6 +20,30 @@ Description
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+namespace
+{
+    //- Add the flux and the area of the faces where the correction acts
+    void addFlux
+    (
+        const Foam::fvPatch& p,
+        const Foam::vectorField& u,
+        Foam::scalar& flux,
+        Foam::scalar& area
+    )
+    {
+        const Foam::vectorField& Sf = p.Sf();
+        forAll(u, facei)
+        {
+            if (Foam::magSqr(u[facei]) > 0)
+            {
+                flux += u[facei] & Sf[facei];
+                area += p.magSf()[facei];
+            }
+        }
+    }
+}
+
+
 void Foam::ggemCoupling::computeWallCorrections() const
 {
     clockValue clock(true);
@@ -47,17 +71,31 @@ void Foam::ggemCoupling::computeWallCorrections() const
         vectorField* u = new vectorField(p.size(), Zero);
         wallCorrection_.set(patchi, u);
 
-        if
-        (
-            !isA<ggemCorrectedBoundary>(Ub[patchi])
-         || !p.size()
-         || sources_.empty()
-        )
+        if (!isA<ggemCorrectedBoundary>(Ub[patchi]) || !p.size())
         {
             continue;
         }
-        if (!reach.overlaps(boundBox(p.Cf(), false)))
+        vectorField& uRef = *u;
+
+        // The membranes' double layers (viscosity contrast) reach every
+        // face: the flow outside is u_l + sum (1 - lambda)/2 W[u]
+        if
+        (
+            contrast_
+         && capsules_
+         && viscosityContrast::needed(*capsules_)
+        )
         {
+            uRef += contrast_->exteriorVelocity(*capsules_, p.Cf());
+        }
+
+        if
+        (
+            sources_.empty()
+         || !reach.overlaps(boundBox(p.Cf(), false))
+        )
+        {
+            addFlux(p, uRef, flux, area);
             continue;
         }
 
@@ -65,7 +103,6 @@ void Foam::ggemCoupling::computeWallCorrections() const
         {
             faceBins_.set(patchi, new pointBins(p.Cf(), G.cutoff()));
         }
-        vectorField& uRef = *u;
         forAll(sources_, i)
         {
             const vector& f = sourceForces_[i];
@@ -91,15 +128,7 @@ void Foam::ggemCoupling::computeWallCorrections() const
             uRef
         );
 
-        const vectorField& Sf = p.Sf();
-        forAll(uRef, facei)
-        {
-            if (magSqr(uRef[facei]) > 0)
-            {
-                flux += uRef[facei] & Sf[facei];
-                area += p.magSf()[facei];
-            }
-        }
+        addFlux(p, uRef, flux, area);
     }
 
     reduce(closed, andOp<bool>());

@@ -44,6 +44,7 @@ struct stepTimings
     scalar interpolation = 0;   //!< u_g at the membrane points
     scalar output = 0;          //!< state, U + u_l
     scalar checks = 0;          //!< the stability checks of each step
+    scalar contrast = 0;        //!< the viscosity contrast's equation
 
     //- Seconds since a clock value, and restart it
     static scalar lap(clockValue& c)

@@ -20,7 +20,7 @@ import numpy as np
 from ggemtools import capsules, project_dir
 
 PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solve", "output",
-         "checks")
+         "checks", "contrast")
 
 
 def project():

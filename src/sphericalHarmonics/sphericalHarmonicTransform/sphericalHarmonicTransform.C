@@ -246,11 +246,11 @@ Foam::sphericalHarmonicTransform::sphericalHarmonicTransform
     legendre_(L, cosTheta_),
     plans_()
 {
-    if (L < 1 || nLat_ < L || nLon_ < 2*L - 1)
+    if (L < 1 || nLat_ < 1 || nLon_ < 2*L - 1)
     {
         throw std::invalid_argument
         (
-            "sphericalHarmonicTransform: need L >= 1, nLat >= L, nLon >= 2L-1"
+            "sphericalHarmonicTransform: need L >= 1, nLat >= 1, nLon >= 2L-1"
         );
     }
 
@@ -282,6 +282,15 @@ void Foam::sphericalHarmonicTransform::analyse
     const int nFields
 ) const
 {
+    if (nLat_ < L_)
+    {
+        // Fewer latitudes than degrees: a synthesis-only grid (exact values,
+        // no exact quadrature of degree < L products)
+        throw std::logic_error
+        (
+            "sphericalHarmonicTransform: analysis needs nLat >= L"
+        );
+    }
     fftPlan& p = plan(nFields);
     std::memcpy(p.real, grid, sizeof(double)*size_t(nFields)*nLat_*nLon_);
     fftw_execute(p.r2c);

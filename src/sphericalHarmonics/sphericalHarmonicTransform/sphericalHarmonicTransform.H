@@ -33,7 +33,9 @@ Description
     (to round-off) for degree < L, and it is the least-squares projection
     onto degree < L of any other grid function.  De-aliasing: synthesise on a
     plan of larger L (the coefficients of degree < Lc are zero-padded) and
-    truncate by keeping the first N^2 coefficients.
+    truncate by keeping the first N^2 coefficients.  A grid of fewer
+    latitudes than L is for synthesis only (its values are exact; analysis
+    refuses it): the far-field quadrature of the double layer uses one.
 
     Coefficient layout: degree-major, independent of L, so that truncation
     and padding are copies of a prefix,

@@ -1,8 +1,11 @@
-"""Steady Taylor deformation of an initially spherical capsule (viscosity
-ratio 1) in unbounded simple shear against small-deformation theory
-(Barthes-Biesel & Rallison 1981, in this project's convention Ca = eta
-gammaDot a/G_s): D = k Ca + O(Ca^3) with k = 25/12 (neo-Hookean) and
-k = (5/4)(2 + 3C)/(1 + 2C) (Skalak, area modulus C G_s).
+"""Steady Taylor deformation of an initially spherical capsule in unbounded
+simple shear against small-deformation theory (Barthes-Biesel & Rallison
+1981, in this project's convention Ca = eta gammaDot a/G_s): D = k Ca +
+O(Ca^3) with k = 25/12 (neo-Hookean) and k = (5/4)(2 + 3C)/(1 + 2C)
+(Skalak, area modulus C G_s), whatever the viscosity ratio lambda of the
+inside (the first-order steady shape does not depend on it: Barthes-Biesel
+& Rallison 1981; Regazzi & Leonetti 2026); lambda sets only how fast the
+shape gets there, and the inclination at the next order.
 
 Usage: smallDeformation.py CASE ...   (cases smallDeformation_<law>_Ca<Ca>)
 
@@ -40,6 +43,10 @@ def intrinsic_viscosity(case):
     return float((s["etaRelative"][-1] - 1) / s["phi"][-1])
 
 
+def limit_name(law, C, lam):
+    return "%s_C%g%s_limit" % (law, C, "" if lam == 1 else "_lambda%g" % lam)
+
+
 def theory(law, C):
     return 25.0 / 12.0 if law == "neoHookean" else 1.25 * (2 + 3 * C) / (1 + 2 * C)
 
@@ -48,16 +55,19 @@ def main(cases):
     rows = []
     byLaw = collections.OrderedDict()
     for case in cases:
-        p = capsules.case_settings(case, ("law", "C", "Ca", "N", "xi", "localOperator"))
+        p = capsules.case_settings(case, ("law", "C", "Ca", "N", "xi", "localOperator",
+                                          "viscosityRatio"))
         s = capsules.read_series(case)
         t, D = s["Time"], s["D"]
         law = str(p.get("law", "neoHookean"))
         C = float(p.get("C", 0)) if law == "Skalak" else 0.0
         Ca = float(p["Ca"])
+        lam = float(p.get("viscosityRatio", 1))
         k = theory(law, C)
         late = D[t >= 0.9 * t[-1]]
         row = {
-            "case": case, "law": law, "C": C, "Ca": Ca, "N": int(p["N"]), "xi": float(p["xi"]),
+            "case": case, "law": law, "C": C, "lambda": lam, "Ca": Ca, "N": int(p["N"]),
+            "xi": float(p["xi"]), "inclinationDeg": float(s["inclination"][-1] * 180 / math.pi),
             "localOperator": p.get("localOperator", ""), "tEnd": t[-1], "D": D[-1],
             "DoverCa": D[-1] / Ca, "theory": k, "error": D[-1] / Ca / k - 1,
             "lateChange": float(late.max() - late.min()) / D[-1],
@@ -66,8 +76,8 @@ def main(cases):
             "intrinsicViscosity": intrinsic_viscosity(case),
         }
         rows.append(row)
-        byLaw.setdefault((law, C), []).append(row)
-    for (law, C), rs in byLaw.items():
+        byLaw.setdefault((law, C, lam), []).append(row)
+    for (law, C, lam), rs in byLaw.items():
         if len(rs) == 2:
             (a, b) = sorted(rs, key=lambda r: r["Ca"])
             r2 = (b["Ca"] / a["Ca"]) ** 2
@@ -77,10 +87,11 @@ def main(cases):
                 return (r2 * a[key] - b[key]) / (r2 - 1)
             lim, Slim, Ilim = limit("DoverCa"), limit("SxyOverPi"), limit("intrinsicViscosity")
             k = a["theory"]
-            rows.append(dict(a, case="%s_C%g_limit" % (law, C), Ca=0.0, tEnd=float("nan"),
+            rows.append(dict(a, case=limit_name(law, C, lam), Ca=0.0, tEnd=float("nan"),
                              D=float("nan"), DoverCa=lim, error=lim / k - 1,
                              lateChange=max(a["lateChange"], b["lateChange"]),
-                             SxyOverPi=Slim, intrinsicViscosity=Ilim))
+                             SxyOverPi=Slim, intrinsicViscosity=Ilim,
+                             inclinationDeg=limit("inclinationDeg")))
     for r in rows:
         r["stressletError"] = r["SxyOverPi"] / r["rigidSphere"] - 1
         r["intrinsicViscosityError"] = r["intrinsicViscosity"] / 2.5 - 1
@@ -88,12 +99,13 @@ def main(cases):
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    print("%-40s %-10s %4s %6s %4s %5s %9s %8s %9s %10s %9s %8s %9s" % (
-        "case", "law", "C", "Ca", "N", "xi", "D/Ca", "theory", "error", "Sxy/pi", "vs 10/3",
-        "[eta]", "vs 5/2"))
+    print("%-40s %-10s %4s %6s %6s %4s %5s %9s %8s %9s %10s %9s %8s %9s" % (
+        "case", "law", "C", "lambda", "Ca", "N", "xi", "D/Ca", "theory", "error", "Sxy/pi",
+        "vs 10/3", "[eta]", "vs 5/2"))
     for r in rows:
-        print("%-40s %-10s %4g %6g %4d %5g %9.5f %8.5f %+8.3f%% %10.5f %+8.3f%% %8.5f %+8.3f%%" % (
-            r["case"], r["law"], r["C"], r["Ca"], r["N"], r["xi"], r["DoverCa"], r["theory"],
+        print("%-40s %-10s %4g %6g %6g %4d %5g %9.5f %8.5f %+8.3f%% %10.5f %+8.3f%% %8.5f %+8.3f%%" % (
+            r["case"], r["law"], r["C"], r["lambda"], r["Ca"], r["N"], r["xi"], r["DoverCa"],
+            r["theory"],
             100 * r["error"], r["SxyOverPi"], 100 * r["stressletError"],
             r["intrinsicViscosity"], 100 * r["intrinsicViscosityError"]))
 
@@ -102,13 +114,15 @@ def main(cases):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
-    for i, ((law, C), rs) in enumerate(byLaw.items()):
+    for i, ((law, C, lam), rs) in enumerate(byLaw.items()):
         label = "neo-Hookean" if law == "neoHookean" else "Skalak C = %g" % C
+        if lam != 1:
+            label += ", lambda %g" % lam
         col = "C%d" % i
         ca = [r["Ca"] for r in rs]
         ax.plot(ca, [r["DoverCa"] for r in rs], "o", color=col, label=label + " (N 16, xi 4)")
         ax.axhline(rs[0]["theory"], color=col, lw=0.8, ls="--")
-        lim = [r for r in rows if r["case"] == "%s_C%g_limit" % (law, C)]
+        lim = [r for r in rows if r["case"] == limit_name(law, C, lam)]
         if lim:
             ax.plot([0], [lim[0]["DoverCa"]], "s", mfc="none", color=col)
     ax.set_xlabel("Ca")

@@ -44,7 +44,7 @@ Foam::wordList Foam::capsuleQuantities::stresslet::columns() const
 
 void Foam::capsuleQuantities::stresslet::values
 (
-    const capsuleCloud&,
+    const capsuleCloud& cloud,
     const capsule& c,
     DynamicList<scalar>& row
 ) const
@@ -59,7 +59,21 @@ void Foam::capsuleQuantities::stresslet::values
     {
         xf += (x[p] - xc)*F[p];
     }
-    const symmTensor S(-dev(symm(xf)));
+    symmTensor S(-dev(symm(xf)));
+
+    // The inside's viscosity: - eta (1 - lambda) int (u n + n u) dA
+    const scalar lambda = c.viscosityRatio();
+    const vectorField& u = c.velocity();
+    if (lambda != 1 && u.size() == x.size())
+    {
+        const surfaceGeometry& g = m.coarseGeometry();
+        tensor un(Zero);
+        forAll(u, p)
+        {
+            un += g[p].w*(u[p]*g[p].n);
+        }
+        S -= cloud.viscosity()*(1 - lambda)*dev(twoSymm(un));
+    }
 
     row.append(S.xx());
     row.append(S.xy());

@@ -15,16 +15,19 @@ Group
     grpCapsuleFunctionObjects
 
 Description
-    The stresslet of a capsule whose inside has the viscosity of the
-    outside (Batchelor 1970): with f the force density that the membrane
-    exerts on the fluid,
+    The stresslet of a capsule (Batchelor 1970; Ramanujan & Pozrikidis
+    1998 for an inside of viscosity lambda eta): with f the force density
+    that the membrane exerts on the fluid and u the membrane velocity,
 
         \f[
             S = -\int \mathrm{dev}\,\mathrm{symm}
-                \left[ (\vec{x} - \vec{x}_c)\, \vec{f} \right] dA,
+                \left[ (\vec{x} - \vec{x}_c)\, \vec{f} \right] dA
+              - \eta (1 - \lambda) \int (\vec{u}\hat{n} + \hat{n}\vec{u})\, dA,
         \f]
 
-    by the membrane's quadrature (its point forces).  A dilute suspension
+    by the membrane's quadrature (its point forces; the second term only
+    where lambda != 1).  As lambda goes to infinity with no load the
+    second term alone gives the rigid sphere's value below.  A dilute suspension
     of n capsules per volume adds n <S> to the stress.  As Ca -> 0 the
     capsule is a rigid sphere: S = (20/3) pi eta a^3 E, with E the rate of
     strain; in simple shear gammaDot, S_xy = (10/3) pi eta a^3 gammaDot.

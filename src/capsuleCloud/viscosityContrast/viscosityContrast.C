@@ -1,0 +1,404 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "viscosityContrast.H"
+#include "doubleLayerPotential.H"
+#include "sphericalHarmonicTransform.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+const Foam::sphericalHarmonicTransform& Foam::viscosityContrast::farGrid
+(
+    const label N
+) const
+{
+    if (!farGrids_.found(N))
+    {
+        // Degree < N evaluated exactly (2N longitudes), N/2 Gauss-Legendre
+        // latitudes: enough for the smooth integrand of a distant target
+        farGrids_.insert
+        (
+            N,
+            std::make_shared<const sphericalHarmonicTransform>
+            (
+                N, max(label(4), N/2), 2*N
+            )
+        );
+    }
+    return *farGrids_[N];
+}
+
+
+Foam::viscosityContrast::layer Foam::viscosityContrast::makeLayer
+(
+    const capsuleMembrane& m
+) const
+{
+    const surfaceGeometry farGeometry
+    (
+        farGrid(m.N()), m.coefficients().data(), m.N(), false
+    );
+    const surfaceGeometry* grids[3] =
+        {&m.fineGeometry(), &m.coarseGeometry(), &farGeometry};
+
+    layer l;
+    for (label g = 0; g < 3; ++g)
+    {
+        const surfaceGeometry& geo = *grids[g];
+        l.x[g].setSize(geo.size());
+        l.nw[g].setSize(geo.size());
+        for (label p = 0; p < geo.size(); ++p)
+        {
+            l.x[g][p] = geo[p].x;
+            l.nw[g][p] = geo[p].w*geo[p].n;
+        }
+    }
+    l.centre = m.fineGeometry().centroid();
+    scalar R = 0;
+    for (const point& x : l.x[gridCoarse])
+    {
+        R = max(R, mag(x - l.centre));
+    }
+    // Within four coarse spacings of the surface the fine grid; beyond
+    // three radii the far grid
+    l.nearRange = R*(1 + 4*constant::mathematical::pi/m.N());
+    l.farRange = 3*R;
+    return l;
+}
+
+
+void Foam::viscosityContrast::spread
+(
+    const capsuleMembrane& m,
+    const UList<vector>& v,
+    vectorField& vFine,
+    vectorField& vFar
+) const
+{
+    const sphericalHarmonicTransform& C = m.coarseTransform();
+    const int nc = C.nPoints(), N = m.N();
+
+    std::vector<double> grid(3*nc), coeffs(3*N*N);
+    for (int p = 0; p < nc; ++p)
+    {
+        for (int d = 0; d < 3; ++d)
+        {
+            grid[d*nc + p] = v[p][d];
+        }
+    }
+    C.analyse(grid.data(), coeffs.data(), 3);
+
+    const sphericalHarmonicTransform* targets[2] =
+        {&m.fineTransform(), &farGrid(N)};
+    vectorField* out[2] = {&vFine, &vFar};
+    for (int t = 0; t < 2; ++t)
+    {
+        const int n = targets[t]->nPoints();
+        std::vector<double> g(3*n);
+        targets[t]->synthesise(coeffs.data(), g.data(), 3, N);
+        vectorField& o = *out[t];
+        o.setSize(n);
+        for (int p = 0; p < n; ++p)
+        {
+            o[p] = vector(g[p], g[n + p], g[2*n + p]);
+        }
+    }
+}
+
+
+void Foam::viscosityContrast::addDoubleLayers
+(
+    const PtrList<capsule>& capsules,
+    const List<layer>& layers,
+    const PtrList<vectorField> q[3],
+    const UList<point>& x,
+    const label own,
+    const reach r,
+    UList<vector>& v
+) const
+{
+    forAll(capsules, n)
+    {
+        const scalar lambda = capsules[n].viscosityRatio();
+        if (lambda == 1 || !q[gridFine].set(n))
+        {
+            continue;
+        }
+        const scalar c = (1 - lambda)/2;
+        const layer& l = layers[n];
+        const doubleLayerPotential W[3] =
+        {
+            {l.x[gridFine], l.nw[gridFine], q[gridFine][n]},
+            {l.x[gridCoarse], l.nw[gridCoarse], q[gridCoarse][n]},
+            {l.x[gridFar], l.nw[gridFar], q[gridFar][n]}
+        };
+        const scalar near2 = sqr(l.nearRange), far2 = sqr(l.farRange);
+
+        for (const vector& s : shifts_)
+        {
+            const bool self = (n == own && magSqr(s) == 0);
+            forAll(x, i)
+            {
+                if (self)
+                {
+                    if (r != reach::far)
+                    {
+                        v[i] += c*W[gridFine].onSurface(x[i], q[gridCoarse][n][i]);
+                    }
+                    continue;
+                }
+                const scalar d2 = magSqr(x[i] - l.centre - s);
+                if (d2 >= far2)
+                {
+                    if (r != reach::near)
+                    {
+                        v[i] += c*W[gridFar].offSurface(x[i], s);
+                    }
+                }
+                else if (r != reach::far)
+                {
+                    v[i] +=
+                        c*W[d2 < near2 ? gridFine : gridCoarse]
+                         .offSurface(x[i], s);
+                }
+            }
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::viscosityContrast::viscosityContrast
+(
+    const dictionary& dict,
+    const List<vector>& periods
+)
+:
+    tolerance_(dict.getOrDefault<scalar>("tolerance", 1e-6)),
+    maxIterations_(dict.getOrDefault<label>("maxIterations", 200)),
+    restart_(dict.getOrDefault<label>("restart", 30)),
+    imageRange_(dict.getOrDefault<label>("imageRange", 1)),
+    shifts_(),
+    last_(),
+    farGrids_()
+{
+    if (!(tolerance_ > 0) || maxIterations_ < 1 || restart_ < 1 || imageRange_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "viscosityContrast: tolerance must be positive, maxIterations "
+            << "and restart at least 1, imageRange at least 0; got "
+            << tolerance_ << ", " << maxIterations_ << ", " << restart_
+            << ", " << imageRange_ << exit(FatalIOError);
+    }
+
+    // Images k_1 p_1 + k_2 p_2 + k_3 p_3, |k_d| <= imageRange, zero first
+    shifts_.append(Zero);
+    const label d = periods.size();
+    const label w = 2*imageRange_ + 1;
+    label nCombos = 1;
+    for (label i = 0; i < d; ++i)
+    {
+        nCombos *= w;
+    }
+    for (label k = 0; k < nCombos; ++k)
+    {
+        vector s(Zero);
+        label r = k;
+        for (label i = 0; i < d; ++i)
+        {
+            s += scalar(r % w - imageRange_)*periods[i];
+            r /= w;
+        }
+        if (magSqr(s) > 0)
+        {
+            shifts_.append(s);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::viscosityContrast::needed(const PtrList<capsule>& capsules)
+{
+    for (const capsule& c : capsules)
+    {
+        if (c.viscosityRatio() != 1)
+        {
+            return true;
+        }
+    }
+    return false;
+}
+
+
+Foam::restartedGMRES::result Foam::viscosityContrast::solve
+(
+    const PtrList<capsule>& capsules,
+    PtrList<vectorField>& u
+) const
+{
+    const label nc = capsules.size();
+    List<layer> layers(nc);
+    labelList offset(nc + 1, 0);
+    forAll(capsules, ci)
+    {
+        layers[ci] = makeLayer(capsules[ci].membrane());
+        offset[ci + 1] = offset[ci] + 3*u[ci].size();
+    }
+    const label n = offset[nc];
+
+    // The densities on the three grids (the coarse one the unknowns)
+    PtrList<vectorField> q[3];
+    for (label g = 0; g < 3; ++g)
+    {
+        q[g].setSize(nc);
+    }
+    auto setDensity = [&](const label ci, const UList<vector>& qc)
+    {
+        q[gridCoarse].set(ci, new vectorField(qc));
+        if (capsules[ci].viscosityRatio() != 1)
+        {
+            q[gridFine].set(ci, new vectorField());
+            q[gridFar].set(ci, new vectorField());
+            spread
+            (
+                capsules[ci].membrane(), qc, q[gridFine][ci], q[gridFar][ci]
+            );
+        }
+    };
+
+    // The start: the last velocity where there is one, else u_1
+    std::vector<double> z(n);
+    forAll(capsules, ci)
+    {
+        const vectorField& u0 = capsules[ci].velocity();
+        const bool warm = (u0.size() == u[ci].size() && max(mag(u0)) > 0);
+        const vectorField& start = warm ? u0 : u[ci];
+        setDensity(ci, start);
+        forAll(start, p)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                z[offset[ci] + 3*p + d] = start[p][d];
+            }
+        }
+    }
+
+    // b = 2/(1 + lambda_m) (u_1 + the interactions beyond farRange, from
+    // the start)
+    std::vector<double> b(n);
+    forAll(capsules, ci)
+    {
+        vectorField w(u[ci]);
+        addDoubleLayers
+        (
+            capsules, layers, q, layers[ci].x[gridCoarse], ci, reach::far, w
+        );
+        const scalar f = 2/(1 + capsules[ci].viscosityRatio());
+        forAll(w, p)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                b[offset[ci] + 3*p + d] = f*w[p][d];
+            }
+        }
+    }
+
+    // A q = q - 2/(1 + lambda_m) sum_n (1 - lambda_n)/2 W_n[q] (near)
+    const restartedGMRES::operatorType A =
+        [&](const std::vector<double>& zIn, std::vector<double>& y)
+    {
+        forAll(capsules, ci)
+        {
+            vectorField qc(u[ci].size());
+            forAll(qc, p)
+            {
+                const label k = offset[ci] + 3*p;
+                qc[p] = vector(zIn[k], zIn[k + 1], zIn[k + 2]);
+            }
+            setDensity(ci, qc);
+        }
+        y = zIn;
+        forAll(capsules, ci)
+        {
+            vectorField w(u[ci].size(), Zero);
+            addDoubleLayers
+            (
+                capsules, layers, q, layers[ci].x[gridCoarse], ci,
+                reach::near, w
+            );
+            const scalar f = 2/(1 + capsules[ci].viscosityRatio());
+            forAll(w, p)
+            {
+                for (direction d = 0; d < 3; ++d)
+                {
+                    y[offset[ci] + 3*p + d] -= f*w[p][d];
+                }
+            }
+        }
+    };
+
+    const restartedGMRES gmres(tolerance_, maxIterations_, restart_);
+    last_ = gmres.solve(A, b, z);
+    forAll(capsules, ci)
+    {
+        vectorField& uc = u[ci];
+        forAll(uc, p)
+        {
+            const label k = offset[ci] + 3*p;
+            uc[p] = vector(z[k], z[k + 1], z[k + 2]);
+        }
+    }
+    return last_;
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::viscosityContrast::exteriorVelocity
+(
+    const PtrList<capsule>& capsules,
+    const UList<point>& x
+) const
+{
+    tmp<vectorField> tv(new vectorField(x.size(), Zero));
+
+    const label nc = capsules.size();
+    List<layer> layers(nc);
+    PtrList<vectorField> q[3];
+    for (label g = 0; g < 3; ++g)
+    {
+        q[g].setSize(nc);
+    }
+    forAll(capsules, ci)
+    {
+        const capsule& c = capsules[ci];
+        layers[ci] = makeLayer(c.membrane());
+        if
+        (
+            c.viscosityRatio() != 1
+         && c.velocity().size() == c.membrane().nPoints()
+        )
+        {
+            q[gridCoarse].set(ci, new vectorField(c.velocity()));
+            q[gridFine].set(ci, new vectorField());
+            q[gridFar].set(ci, new vectorField());
+            spread(c.membrane(), c.velocity(), q[gridFine][ci], q[gridFar][ci]);
+        }
+    }
+    addDoubleLayers(capsules, layers, q, x, -1, reach::all, tv.ref());
+    return tv;
+}
+
+
+// ************************************************************************* //

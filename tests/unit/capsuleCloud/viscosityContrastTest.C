@@ -1,0 +1,231 @@
+/*---------------------------------------------------------------------------*\
+  ggemCapsuleFoam unit tests: the double-layer potential and the
+  second-kind boundary-integral equation of a viscosity contrast.  The
+  identity of a constant density (inside, outside), the jump of the layer
+  across the surface, and the textbook limit: a sphere with no membrane
+  load in a linear flow moves its surface with Om x x + 5/(2 lambda + 3)
+  E.x (Pozrikidis 1992, sec. 5.3; Taylor 1932's drop at the instant its
+  interface carries no load).
+\*---------------------------------------------------------------------------*/
+
+#include "catch2/catch.hpp"
+#include "doubleLayerPotential.H"
+#include "restartedGMRES.H"
+#include "viscosityContrast.H"
+#include "neoHookean.H"
+#include "sphere.H"
+#include "ellipsoid.H"
+
+#include <iomanip>
+#include <iostream>
+
+using namespace Foam;
+
+namespace
+{
+    autoPtr<capsule> newCapsule
+    (
+        const referenceShape& shape,
+        const label N,
+        const scalar lambda
+    )
+    {
+        static const membraneLaws::neoHookean nh(1);
+        autoPtr<capsule> c
+        (
+            new capsule
+            (
+                "c",
+                autoPtr<capsuleMembrane>
+                (
+                    new capsuleMembrane(N, 2*N, nh, 0, shape, Zero)
+                )
+            )
+        );
+        c->setViscosityRatio(lambda);
+        return c;
+    }
+
+    struct layerOf
+    {
+        pointField x;
+        vectorField nw;
+
+        explicit layerOf(const surfaceGeometry& g)
+        :
+            x(g.size()),
+            nw(g.size())
+        {
+            for (label p = 0; p < g.size(); ++p)
+            {
+                x[p] = g[p].x;
+                nw[p] = g[p].w*g[p].n;
+            }
+        }
+    };
+}
+
+
+TEST_CASE("double layer of a constant density: -2 inside, 0 outside",
+          "[viscosityContrast]")
+{
+    const referenceShapes::sphere s(1);
+    const referenceShapes::ellipsoid e(vector(1, 1.3, 2));
+    for (const referenceShape* shape : {static_cast<const referenceShape*>(&s), static_cast<const referenceShape*>(&e)})
+    {
+        autoPtr<capsule> c(newCapsule(*shape, 16, 5));
+        const layerOf l(c->membrane().fineGeometry());
+        const vectorField q(l.x.size(), Zero);
+        const doubleLayerPotential W(l.x, l.nw, q);
+        INFO(shape->type());
+        const tensor Min(W.identityIntegral(point(0.1, -0.2, 0.3)));
+        const tensor Mout(W.identityIntegral(point(0.5, 2.5, 1.0)));
+        CHECK(mag(Min + 2*tensor::I) < 1e-9);
+        CHECK(mag(Mout) < 1e-9);
+    }
+}
+
+
+TEST_CASE("double layer: the jump across the surface",
+          "[viscosityContrast]")
+{
+    // W just outside tends to D[q] + q (D the principal value on S): a
+    // linear, not rigid, density on the ellipsoid 1:1.3:2, W at x0 + h n
+    // extrapolated to h = 0 (a wrong sign of the jump would be off by 2|q|)
+    const referenceShapes::ellipsoid e(vector(1, 1.3, 2));
+    autoPtr<capsule> c(newCapsule(e, 32, 5));
+    const surfaceGeometry& fine = c->membrane().fineGeometry();
+    const surfaceGeometry& coarse = c->membrane().coarseGeometry();
+    const layerOf l(fine);
+    auto density = [](const point& x)
+    {
+        return vector(0.5*x.y() + 0.2*x.z(), 0.5*x.x() - 0.3*x.z(), 0.3*x.x() - 0.1*x.y());
+    };
+    vectorField q(l.x.size());
+    forAll(q, p)
+    {
+        q[p] = density(l.x[p]);
+    }
+    const doubleLayerPotential W(l.x, l.nw, q);
+
+    scalar worst = 0, scale = 0;
+    for (label p = 0; p < coarse.size(); p += 37)
+    {
+        const point& x0 = coarse[p].x;
+        const vector& n = coarse[p].n;
+        const vector limit(W.onSurface(x0, density(x0)) + density(x0));
+        // Lagrange extrapolation to h = 0 from h = 0.1, 0.15, 0.2, 0.25
+        const scalar h[4] = {0.1, 0.15, 0.2, 0.25};
+        vector extrapolated(Zero);
+        for (int a = 0; a < 4; ++a)
+        {
+            scalar wa = 1;
+            for (int b = 0; b < 4; ++b)
+            {
+                if (b != a)
+                {
+                    wa *= -h[b]/(h[a] - h[b]);
+                }
+            }
+            extrapolated += wa*W.offSurface(x0 + h[a]*n);
+        }
+        worst = max(worst, mag(extrapolated - limit));
+        scale = max(scale, mag(limit));
+    }
+    std::cout << "double layer jump: max |W(0+) - (D q + q)| " << worst
+        << " of " << scale << std::endl;
+    CHECK(worst < 0.02*scale);
+}
+
+
+TEST_CASE("restarted GMRES solves a nonsymmetric system",
+          "[viscosityContrast]")
+{
+    const int n = 60;
+    auto A = [&](const std::vector<double>& x, std::vector<double>& y)
+    {
+        y.assign(n, 0);
+        for (int i = 0; i < n; ++i)
+        {
+            y[i] = 3*x[i] + (i > 0 ? -x[i - 1] : 0) + (i + 2 < n ? 0.5*x[i + 2] : 0);
+        }
+    };
+    std::vector<double> xs(n), b;
+    for (int i = 0; i < n; ++i)
+    {
+        xs[i] = std::sin(0.3*i) + 0.1*i;
+    }
+    A(xs, b);
+    std::vector<double> x(n, 0);
+    const restartedGMRES gmres(1e-12, 500, 10);
+    const restartedGMRES::result r = gmres.solve(A, b, x);
+    CHECK(r.converged);
+    double err = 0;
+    for (int i = 0; i < n; ++i)
+    {
+        err = std::max(err, std::abs(x[i] - xs[i]));
+    }
+    CHECK(err < 1e-9);
+}
+
+
+TEST_CASE("viscosity contrast: the sphere without load in a linear flow",
+          "[viscosityContrast]")
+{
+    // u_1 = Om x x + E.x: the velocity solves u = 2/(1+lambda) u_1 + kappa
+    // D[u]; exact: Om x x + 5/(2 lambda + 3) E.x
+    const referenceShapes::sphere s(1);
+    const tensor L(0.2, 1.0, -0.1, 0.3, -0.5, 0.4, 0.0, -0.6, 0.3);
+    const tensor E(symm(L) - (tr(L)/3)*tensor::I);
+    const tensor Om(skew(L));
+    const dictionary settings;
+
+    std::cout << "sphere in a linear flow: max |u - u_exact| / max |E.x|"
+        << nl << "  lambda      N 12        N 16        N 24   iterations(N 16)"
+        << std::endl;
+    for (const scalar lambda : {0.2, 1.0, 5.0, 10.0})
+    {
+        std::vector<scalar> err;
+        label its16 = 0;
+        for (const label N : {12, 16, 24})
+        {
+            PtrList<capsule> capsules(1);
+            capsules.set(0, newCapsule(s, N, lambda).ptr());
+            const surfaceGeometry& g = capsules[0].membrane().coarseGeometry();
+            PtrList<vectorField> u(1);
+            u.set(0, new vectorField(g.size()));
+            vectorField exact(g.size());
+            scalar scale = 0;
+            for (label p = 0; p < g.size(); ++p)
+            {
+                const point& x = g[p].x;
+                u[0][p] = (Om & x) + (E & x);
+                exact[p] = (Om & x) + (5/(2*lambda + 3))*(E & x);
+                scale = max(scale, mag(E & x));
+            }
+            const viscosityContrast vc(settings, List<vector>());
+            const restartedGMRES::result r = vc.solve(capsules, u);
+            CHECK(r.converged);
+            if (N == 16)
+            {
+                its16 = r.iterations;
+            }
+            err.push_back(max(mag(u[0] - exact))/scale);
+        }
+        std::cout << std::setw(8) << lambda << std::scientific
+            << std::setprecision(3) << std::setw(12) << err[0]
+            << std::setw(12) << err[1] << std::setw(12) << err[2]
+            << std::defaultfloat << std::setw(8) << its16 << std::endl;
+        // Second order in the point spacing (the subtracted integrand is
+        // bounded, not smooth, at the target)
+        CHECK(err[1] < 5e-3);
+        if (lambda == 1)
+        {
+            CHECK(err[1] < 1e-12);
+        }
+        else
+        {
+            CHECK(err[2] < err[1]);
+        }
+    }
+}
