@@ -1,0 +1,83 @@
+"""The cost of a viscosity contrast.
+
+Usage: viscosityContrast.py [case ...]
+
+Each case runs a tutorial at its default resolution for a short time; the
+table gives the mean time per step (after the first two) and its parts, the
+ratio to the same scene at lambda = 1 (the issue's target: at most 3 at
+lambda = 5), and the GMRES iterations per step (mean, largest after the
+first step).  Writes benchmarks/run/viscosityContrast/viscosityContrast.csv.
+"""
+
+import collections
+import csv
+import os
+import re
+import sys
+
+import numpy as np
+
+from ggemtools import bench
+
+# name: (tutorial, settings, lambda, Ca, the lambda = 1 case it is compared with)
+CASES = collections.OrderedDict()
+for lam in (1, 0.2, 5, 10):
+    CASES["walls_lambda%g" % lam] = ("shearFlow", "Ca 0.3; endTime 1; viscosityRatio %g;" % lam,
+                                     lam, 0.3, "walls_lambda1")
+for Ca in (0.075, 0.6):
+    CASES["walls_lambda5_Ca%g" % Ca] = ("shearFlow", "Ca %g; endTime 1; viscosityRatio 5;" % Ca,
+                                        5, Ca, None)
+for lam in (1, 5):
+    CASES["unbounded_lambda%g" % lam] = (
+        "shearFlow", "Ca 0.3; endTime 1; unbounded true; cellsPerA 1; viscosityRatio %g;" % lam,
+        lam, 0.3, "unbounded_lambda1")
+    CASES["lBend_lambda%g" % lam] = ("lBend", "endTime 3; writeInterval 3; viscosityRatio %g;" % lam,
+                                     lam, 0.15, "lBend_lambda1")
+
+
+def iterations(case):
+    log = open(os.path.join(case, "log.ggemCapsuleFoam")).read()
+    return [int(x) for x in re.findall(r"viscosityContrast: GMRES (\d+) iterations", log)]
+
+
+def main(names):
+    names = names or list(CASES)
+    out = os.path.join(bench.project(), "benchmarks", "run", "viscosityContrast")
+    os.makedirs(out, exist_ok=True)
+    rows = collections.OrderedDict()
+    for name in names:
+        tutorial, settings, lam, Ca, base = CASES[name]
+        case = os.path.join(out, name)
+        rec = bench.run_variant(tutorial, case, settings)
+        prof = bench.profile(case)
+        its = iterations(case)
+        rows[name] = {
+            "case": name, "tutorial": tutorial, "lambda": lam, "Ca": Ca, "rc": rec["rc"],
+            "steps": prof["steps"], "msPerStep": prof["total"],
+            "contrast": prof["contrast"], "wall": prof["wall"],
+            "globalSolve": prof["global solve"], "local": prof["local"],
+            "meanIterations": float(np.mean(its)) if its else 0.0,
+            "maxIterations": max(its[1:]) if len(its) > 1 else (its[0] if its else 0),
+            "base": base,
+        }
+    for r in rows.values():
+        b = rows.get(r["base"]) if r["base"] else None
+        r["ratio"] = r["msPerStep"] / b["msPerStep"] if b else float("nan")
+    fields = [k for k in next(iter(rows.values())) if k != "base"]
+    with open(os.path.join(out, "viscosityContrast.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows.values())
+    print("%-22s %7s %6s %6s %10s %9s %8s %9s %8s %7s %6s" % (
+        "case", "lambda", "Ca", "steps", "ms/step", "contrast", "wall", "global", "vs l=1",
+        "its", "max"))
+    for r in rows.values():
+        print("%-22s %7g %6g %6d %10.1f %9.1f %8.1f %9.1f %8.2f %7.1f %6d" % (
+            r["case"], r["lambda"], r["Ca"], r["steps"], r["msPerStep"], r["contrast"],
+            r["wall"], r["globalSolve"], r["ratio"], r["meanIterations"], r["maxIterations"]))
+    print("(ms per step on this machine, after the first two steps; 'global' includes the"
+          " wall correction, which the global solve evaluates)")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
