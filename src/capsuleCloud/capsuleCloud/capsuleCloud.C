@@ -176,6 +176,13 @@ Foam::capsuleCloud::capsuleCloud
             << ", viscosity ratio " << c.viscosityRatio()
             << ", " << m.nPoints() << " points" << nl;
     }
+    if (viscosityContrast::needed(capsules_))
+    {
+        Info<< "    viscosity contrast: GMRES to the relative residual "
+            << contrast_.tolerance() << " (at most "
+            << contrast_.maxIterations() << " iterations), periodic images "
+            << "within " << contrast_.imageRange() << " period(s)" << nl;
+    }
     if (moving())
     {
         Info<< "    membrane point spacing " << minPointSpacing()

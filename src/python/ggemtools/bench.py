@@ -154,7 +154,9 @@ def profile(case, application="ggemCapsuleFoam", skip=2):
         out[p] = float(np.mean(vals)) if vals else float("nan")
     its = its[skip:] if len(its) > skip else its
     out["simpleIterations"] = float(np.mean(its)) if its else 0.0
-    out["total"] = sum(out[p] for p in PARTS)
+    # (the wall correction is computed inside the global solve, which
+    # evaluates the boundary condition: its time is in both)
+    out["total"] = sum(out[p] for p in PARTS if p != "wall")
     return out
 
 

@@ -133,11 +133,32 @@ def read_dict_values(path, keys):
     return values
 
 
-def parameter(case, name):
-    """A numeric entry of a case's system/parameters as OpenFOAM reads it
-    (foamDictionary: #include, #sinclude "parameters.override" and #eval
-    applied)."""
+def _entry(case, name):
+    """foamDictionary's value of an entry of system/parameters (None: absent)."""
     out = subprocess.run(["foamDictionary", "-entry", name, "-value",
                           os.path.join(case, "system", "parameters")],
-                         capture_output=True, text=True, check=True).stdout
-    return float(out.strip())
+                         capture_output=True, text=True)
+    return out.stdout.strip() if out.returncode == 0 and out.stdout.strip() else None
+
+
+def word_parameter(case, name, default=None):
+    """A word entry of a case's system/parameters as OpenFOAM reads it
+    (default where the entry is absent; none given: an error)."""
+    v = _entry(case, name)
+    if v is None:
+        if default is None:
+            raise ValueError("%s/system/parameters: no entry %s" % (case, name))
+        return default
+    return v
+
+
+def parameter(case, name, default=None):
+    """A numeric entry of a case's system/parameters as OpenFOAM reads it
+    (foamDictionary: #include, #sinclude "parameters.override" and #eval
+    applied; default where the entry is absent, none given: an error)."""
+    v = _entry(case, name)
+    if v is None:
+        if default is None:
+            raise ValueError("%s/system/parameters: no entry %s" % (case, name))
+        return default
+    return float(v)

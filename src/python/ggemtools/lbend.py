@@ -25,31 +25,29 @@ from ggemtools import foam, readers
 
 
 def params(case):
-    p = os.path.join(case, "system", "parameters")
+    """The case's settings as OpenFOAM reads them (foamDictionary: the
+    overrides and the red-cell preset of system/parameters applied)."""
     keys = ["a", "W", "Lu", "Ld", "S", "Ubar", "nu", "Ca", "CB",
             "radiusSI", "viscositySI", "EsSI", "x0"]
-    v = foam.read_dict_values(p, keys)
-    over = os.path.join(case, "system", "parameters.override")
-    if os.path.exists(over):
-        for k, x in re.findall(r"(\w+)\s+([-0-9.eE+]+)\s*;", open(over).read()):
-            v[k] = float(x)
-    # the membrane law (a word)
-    words = {}
-    for name in (p, over):
-        if os.path.exists(name):
-            for k, x in re.findall(r"\b(law)\s+(\w+)\s*;", open(name).read()):
-                words[k] = x
-    v["law"] = words.get("law", "neoHookean")
-    if "C" not in v:
-        v["C"] = foam.read_dict_values(p, ["C"])["C"]
+    v = {k: foam.parameter(case, k) for k in keys}
+    v["C"] = foam.parameter(case, "C", float("nan"))
+    v["viscosityRatio"] = foam.parameter(case, "viscosityRatio", 1.0)
+    v["law"] = foam.word_parameter(case, "law", "neoHookean")
+    v["shape"] = foam.word_parameter(case, "shape", "sphere")
     return v
 
 
 def label(p):
-    """Legend of a run: its law, Ca, and C for Skalak."""
+    """Legend of a run: its law, Ca, and C for Skalak (and lambda, the shape)."""
     if p["law"] == "Skalak":
-        return "Skalak C = %g, Ca = %g" % (p["C"], p["Ca"])
-    return "neo-Hookean, Ca = %g" % p["Ca"]
+        out = "Skalak C = %g, Ca = %g" % (p["C"], p["Ca"])
+    else:
+        out = "neo-Hookean, Ca = %g" % p["Ca"]
+    if p.get("viscosityRatio", 1) != 1:
+        out += ", lambda = %g" % p["viscosityRatio"]
+    if p.get("shape", "sphere") != "sphere":
+        out += ", " + p["shape"]
+    return out
 
 
 def series(case):
