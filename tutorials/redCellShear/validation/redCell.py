@@ -66,18 +66,18 @@ def main(cases):
             "volumeDrift": float(s["volumeRatio"][-1] - 1),
             "tEnd": float(t[-1]),
         })
-        series.append((case, Ca, t, theta, phi))
+        series.append((case, "Ca %g, lambda %g" % (Ca, rows[-1]["lambda"]), t, theta, phi))
 
     with open("redCell.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    print("%-16s %6s %9s %-9s %9s %9s %9s %11s %9s %10s %9s" % (
-        "case", "Ca", "1/s", "mode", "turned", "theta", "swing", "f_tt/gdot", "f_tt Hz",
+    print("%-24s %6s %6s %9s %-9s %9s %9s %9s %11s %9s %10s %9s" % (
+        "case", "Ca", "lambda", "1/s", "mode", "turned", "theta", "swing", "f_tt/gdot", "f_tt Hz",
         "T_max N/m", "dA/A"))
     for r in rows:
-        print("%-16s %6g %9.1f %-9s %8.1fd %8.1fd %8.1fd %11.4f %9.2f %10.3g %9.4f" % (
-            r["case"], r["Ca"], r["gammaDotPerS"], r["mode"], r["turnedDeg"],
+        print("%-24s %6g %6g %9.1f %-9s %8.1fd %8.1fd %8.1fd %11.4f %9.2f %10.3g %9.4f" % (
+            r["case"], r["Ca"], r["lambda"], r["gammaDotPerS"], r["mode"], r["turnedDeg"],
             r["meanInclinationDeg"], r["swingAmplitudeDeg"],
             r["tankTreadingFrequencyPerGammaDot"], r["tankTreadingFrequencyHz"],
             r["maxTensionNperM"], r["maxAreaChange"]))
@@ -86,16 +86,15 @@ def main(cases):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.6))
-    for case, Ca, t, theta, phi in series:
-        a1.plot(t, np.degrees(theta), label="Ca %g" % Ca)
-        a2.plot(t, np.degrees(phi - phi[0]), label="Ca %g" % Ca)
+    for case, lab, t, theta, phi in series:
+        a1.plot(t, np.degrees(theta), label=lab)
+        a2.plot(t, np.degrees(phi - phi[0]), label=lab)
     a1.set_xlabel("t* = gammaDot t")
     a1.set_ylabel("inclination (deg, unwrapped)")
     a2.set_xlabel("t* = gammaDot t")
     a2.set_ylabel("rim marker angle (deg)")
     a1.legend(fontsize=8)
-    a1.set_title("red-cell-like capsule, lambda = %g, Skalak C = 10" % rows[0]["lambda"],
-                 fontsize=9)
+    a1.set_title("red-cell-like capsule, Skalak C = 10", fontsize=9)
     fig.tight_layout()
     fig.savefig("redCell.png", dpi=90)
 
