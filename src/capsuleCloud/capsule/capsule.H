@@ -150,6 +150,18 @@ public:
                 return velocity_;
             }
 
+            //- The velocity of the step before (AB2; restored at a
+            //  restart)
+            const vectorField& velocity0() const
+            {
+                return velocity0_;
+            }
+
+            bool hasVelocity0() const
+            {
+                return hasVelocity0_;
+            }
+
             scalar targetVolume() const
             {
                 return targetVolume_;

@@ -279,13 +279,16 @@ Foam::restartedGMRES::result Foam::viscosityContrast::solve
         }
     };
 
-    // The start: the last velocity where there is one, else u_1
+    // The start: the last step's velocity (velocity0: after the move it is
+    // the velocity too, and a restart reads it back, so that a restarted
+    // run starts the iteration where the uninterrupted one did), else u_1
     std::vector<double> z(n);
     forAll(capsules, ci)
     {
-        const vectorField& u0 = capsules[ci].velocity();
-        const bool warm = (u0.size() == u[ci].size() && max(mag(u0)) > 0);
-        const vectorField& start = warm ? u0 : u[ci];
+        const capsule& c = capsules[ci];
+        const bool warm =
+            c.hasVelocity0() && c.velocity0().size() == u[ci].size();
+        const vectorField& start = warm ? c.velocity0() : u[ci];
         setDensity(ci, start);
         forAll(start, p)
         {

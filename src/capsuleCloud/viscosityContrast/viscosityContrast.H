@@ -184,8 +184,8 @@ public:
         static bool needed(const PtrList<capsule>& capsules);
 
         //- Solve for the velocities: u holds u_1 on entry and the
-        //  membrane velocity on return; started from the capsules' current
-        //  velocities where they have the size
+        //  membrane velocity on return; started from the capsules' last
+        //  step's velocities (velocity0) where they have one
         restartedGMRES::result solve
         (
             const PtrList<capsule>& capsules,
