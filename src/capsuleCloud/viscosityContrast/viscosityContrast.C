@@ -116,6 +116,24 @@ void Foam::viscosityContrast::spread
 }
 
 
+void Foam::viscosityContrast::density
+(
+    const capsule& c,
+    const label ci,
+    const UList<vector>& qCoarse,
+    PtrList<vectorField> q[3]
+) const
+{
+    q[gridCoarse].set(ci, new vectorField(qCoarse));
+    if (c.viscosityRatio() != 1)
+    {
+        q[gridFine].set(ci, new vectorField());
+        q[gridFar].set(ci, new vectorField());
+        spread(c.membrane(), qCoarse, q[gridFine][ci], q[gridFar][ci]);
+    }
+}
+
+
 void Foam::viscosityContrast::addDoubleLayers
 (
     const PtrList<capsule>& capsules,
@@ -265,19 +283,6 @@ Foam::restartedGMRES::result Foam::viscosityContrast::solve
     {
         q[g].setSize(nc);
     }
-    auto setDensity = [&](const label ci, const UList<vector>& qc)
-    {
-        q[gridCoarse].set(ci, new vectorField(qc));
-        if (capsules[ci].viscosityRatio() != 1)
-        {
-            q[gridFine].set(ci, new vectorField());
-            q[gridFar].set(ci, new vectorField());
-            spread
-            (
-                capsules[ci].membrane(), qc, q[gridFine][ci], q[gridFar][ci]
-            );
-        }
-    };
 
     // The start: the last step's velocity (velocity0: after the move it is
     // the velocity too, and a restart reads it back, so that a restarted
@@ -289,7 +294,7 @@ Foam::restartedGMRES::result Foam::viscosityContrast::solve
         const bool warm =
             c.hasVelocity0() && c.velocity0().size() == u[ci].size();
         const vectorField& start = warm ? c.velocity0() : u[ci];
-        setDensity(ci, start);
+        density(capsules[ci], ci, start, q);
         forAll(start, p)
         {
             for (direction d = 0; d < 3; ++d)
@@ -331,7 +336,7 @@ Foam::restartedGMRES::result Foam::viscosityContrast::solve
                 const label k = offset[ci] + 3*p;
                 qc[p] = vector(zIn[k], zIn[k + 1], zIn[k + 2]);
             }
-            setDensity(ci, qc);
+            density(capsules[ci], ci, qc, q);
         }
         y = zIn;
         forAll(capsules, ci)
@@ -393,10 +398,7 @@ Foam::tmp<Foam::vectorField> Foam::viscosityContrast::exteriorVelocity
          && c.velocity().size() == c.membrane().nPoints()
         )
         {
-            q[gridCoarse].set(ci, new vectorField(c.velocity()));
-            q[gridFine].set(ci, new vectorField());
-            q[gridFar].set(ci, new vectorField());
-            spread(c.membrane(), c.velocity(), q[gridFine][ci], q[gridFar][ci]);
+            density(c, ci, c.velocity(), q);
         }
     }
     addDoubleLayers(capsules, layers, q, x, -1, reach::all, tv.ref());

@@ -146,6 +146,16 @@ class viscosityContrast
             vectorField& vFar
         ) const;
 
+        //- Capsule ci's density on the three grids, from the membrane
+        //  grid's (the fine and far ones only where lambda != 1)
+        void density
+        (
+            const capsule& c,
+            const label ci,
+            const UList<vector>& qCoarse,
+            PtrList<vectorField> q[3]
+        ) const;
+
         //- The far grid of degree bound N
         const sphericalHarmonicTransform& farGrid(const label N) const;
 
