@@ -94,7 +94,8 @@ Foam::capsuleCloud::capsuleCloud
     contrast_
     (
         dict_->subOrEmptyDict("viscosityContrast"),
-        settings_.freeSpace() ? List<vector>() : coupling_.lattice().periods()
+        settings_.freeSpace() ? List<vector>() : coupling_.lattice().periods(),
+        settings_.distributeCapsules()
     ),
     contrastProblem_(),
     walls_(),

@@ -14,6 +14,8 @@ License
 #include "doubleLayerPotential.H"
 #include "sphericalHarmonicTransform.H"
 #include "mathematicalConstants.H"
+#include "Pstream.H"
+#include "ops.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -116,6 +118,26 @@ void Foam::viscosityContrast::spread
 }
 
 
+bool Foam::viscosityContrast::owns(const label ci) const
+{
+    return !distributed_ || ci % Pstream::nProcs() == Pstream::myProcNo();
+}
+
+
+void Foam::viscosityContrast::sumRows(std::vector<double>& y) const
+{
+    if (!distributed_)
+    {
+        return;
+    }
+    scalarList rows(label(y.size()));
+    std::copy(y.begin(), y.end(), rows.begin());
+    Pstream::listCombineGather(rows, plusEqOp<scalar>());
+    Pstream::listCombineScatter(rows);
+    std::copy(rows.begin(), rows.end(), y.begin());
+}
+
+
 void Foam::viscosityContrast::density
 (
     const capsule& c,
@@ -200,7 +222,8 @@ void Foam::viscosityContrast::addDoubleLayers
 Foam::viscosityContrast::viscosityContrast
 (
     const dictionary& dict,
-    const List<vector>& periods
+    const List<vector>& periods,
+    const bool distributed
 )
 :
     tolerance_(dict.getOrDefault<scalar>("tolerance", 1e-6)),
@@ -208,6 +231,7 @@ Foam::viscosityContrast::viscosityContrast
     restart_(dict.getOrDefault<label>("restart", 30)),
     imageRange_(dict.getOrDefault<label>("imageRange", 1)),
     shifts_(),
+    distributed_(distributed && Pstream::parRun()),
     last_(),
     farGrids_()
 {
@@ -306,9 +330,13 @@ Foam::restartedGMRES::result Foam::viscosityContrast::solve
 
     // b = 2/(1 + lambda_m) (u_1 + the interactions beyond farRange, from
     // the start)
-    std::vector<double> b(n);
+    std::vector<double> b(n, 0);
     forAll(capsules, ci)
     {
+        if (!owns(ci))
+        {
+            continue;
+        }
         vectorField w(u[ci]);
         addDoubleLayers
         (
@@ -323,6 +351,7 @@ Foam::restartedGMRES::result Foam::viscosityContrast::solve
             }
         }
     }
+    sumRows(b);
 
     // A q = q - 2/(1 + lambda_m) sum_n (1 - lambda_n)/2 W_n[q] (near)
     const restartedGMRES::operatorType A =
@@ -338,9 +367,13 @@ Foam::restartedGMRES::result Foam::viscosityContrast::solve
             }
             density(capsules[ci], ci, qc, q);
         }
-        y = zIn;
+        y.assign(n, 0);
         forAll(capsules, ci)
         {
+            if (!owns(ci))
+            {
+                continue;
+            }
             vectorField w(u[ci].size(), Zero);
             addDoubleLayers
             (
@@ -352,10 +385,12 @@ Foam::restartedGMRES::result Foam::viscosityContrast::solve
             {
                 for (direction d = 0; d < 3; ++d)
                 {
-                    y[offset[ci] + 3*p + d] -= f*w[p][d];
+                    const label k = offset[ci] + 3*p + d;
+                    y[k] = zIn[k] - f*w[p][d];
                 }
             }
         }
+        sumRows(y);
     };
 
     const restartedGMRES gmres(tolerance_, maxIterations_, restart_);

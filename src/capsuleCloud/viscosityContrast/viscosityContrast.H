@@ -49,7 +49,10 @@ Description
     The interactions beyond three radii (other capsules, periodic images)
     are taken from the last step's velocity, not iterated: they are a few
     per cent of the double layer.  The equation is solved by restarted
-    GMRES, started from the last step's velocity.
+    GMRES, started from the last step's velocity.  In parallel each rank
+    computes the rows of the capsules it owns (as ggemCoupling divides the
+    local sum) and the rows are summed over the ranks at each application;
+    every rank then iterates on the same vectors.
 
 Usage
     In constant/capsuleProperties (all optional):
@@ -104,6 +107,12 @@ class viscosityContrast
         //- Shifts of the membranes' periodic images (zero first)
         List<vector> shifts_;
 
+        //- Whether each rank computes the equation's rows of the capsules
+        //  it owns (capsule i by rank i mod P), the rows then summed over
+        //  the ranks (parallel runs, distributeCapsules); otherwise every
+        //  rank computes all
+        bool distributed_;
+
         //- The last solve
         mutable restartedGMRES::result last_;
 
@@ -156,6 +165,13 @@ class viscosityContrast
             PtrList<vectorField> q[3]
         ) const;
 
+        //- Whether this rank computes capsule ci's rows
+        bool owns(const label ci) const;
+
+        //- Sum the rows over the ranks (distributed: each row is one
+        //  rank's, the others add zero, so the sum is exact)
+        void sumRows(std::vector<double>& y) const;
+
         //- The far grid of degree bound N
         const sphericalHarmonicTransform& farGrid(const label N) const;
 
@@ -180,11 +196,13 @@ public:
     // Constructors
 
         //- Construct from the optional viscosityContrast dictionary of
-        //  capsuleProperties and the periods of the mesh
+        //  capsuleProperties, the periods of the mesh and whether the
+        //  capsules' rows are divided over the ranks
         viscosityContrast
         (
             const dictionary& dict,
-            const List<vector>& periods
+            const List<vector>& periods,
+            const bool distributed = false
         );
 
 
