@@ -133,12 +133,29 @@ def read_dict_values(path, keys):
     return values
 
 
+_expanded = {}
+
+
+def _expanded_parameters(case):
+    """system/parameters as OpenFOAM reads it (foamDictionary -expand: the
+    includes, the overrides, #ifeq and #eval applied), one call per version
+    of the file and of its overrides."""
+    path = os.path.join(case, "system", "parameters")
+    over = os.path.join(case, "system", "parameters.override")
+    key = (os.path.abspath(path), os.path.getmtime(path),
+           os.path.getmtime(over) if os.path.exists(over) else None)
+    if key not in _expanded:
+        out = subprocess.run(["foamDictionary", "-expand", path],
+                             capture_output=True, text=True, check=True).stdout
+        _expanded[key] = _strip_comments(out)
+    return _expanded[key]
+
+
 def _entry(case, name):
-    """foamDictionary's value of an entry of system/parameters (None: absent)."""
-    out = subprocess.run(["foamDictionary", "-entry", name, "-value",
-                          os.path.join(case, "system", "parameters")],
-                         capture_output=True, text=True)
-    return out.stdout.strip() if out.returncode == 0 and out.stdout.strip() else None
+    """The value of a top-level entry of system/parameters (None: absent)."""
+    m = re.search(r"^%s\s+([^;\n]+);" % re.escape(name), _expanded_parameters(case),
+                  flags=re.M)
+    return m.group(1).strip() if m else None
 
 
 def word_parameter(case, name, default=None):
