@@ -60,6 +60,25 @@ void Foam::ggemCoupling::computeWallCorrections() const
     scalar flux = 0;
     scalar area = 0;
 
+    // The membranes' double layers (viscosity contrast) reach every
+    // corrected face: the flow outside is u_l + sum (1 - lambda)/2 W[u].
+    // One evaluation at the faces of all the corrected patches
+    labelList contrastStart(bm.size(), -1);
+    vectorField contrastU;
+    if (contrast_ && capsules_ && viscosityContrast::needed(*capsules_))
+    {
+        DynamicList<point> faces;
+        forAll(bm, patchi)
+        {
+            if (isA<ggemCorrectedBoundary>(Ub[patchi]) && bm[patchi].size())
+            {
+                contrastStart[patchi] = faces.size();
+                faces.append(bm[patchi].Cf());
+            }
+        }
+        contrastU = contrast_->exteriorVelocity(*capsules_, faces);
+    }
+
     forAll(bm, patchi)
     {
         const fvPatch& p = bm[patchi];
@@ -76,17 +95,9 @@ void Foam::ggemCoupling::computeWallCorrections() const
             continue;
         }
         vectorField& uRef = *u;
-
-        // The membranes' double layers (viscosity contrast) reach every
-        // face: the flow outside is u_l + sum (1 - lambda)/2 W[u]
-        if
-        (
-            contrast_
-         && capsules_
-         && viscosityContrast::needed(*capsules_)
-        )
+        if (contrastStart[patchi] >= 0)
         {
-            uRef += contrast_->exteriorVelocity(*capsules_, p.Cf());
+            uRef += SubList<vector>(contrastU, p.size(), contrastStart[patchi]);
         }
 
         if
