@@ -16,6 +16,7 @@ Description
 
 #include "ggemCoupling.H"
 #include "interpolationCellPoint.H"
+#include "regularisedPairSum.H"
 #include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -128,20 +129,19 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
     vectorField u(x.size(), Zero);
     if (freeSpace_)
     {
-        // Direct sum of the regularised Stokeslets of all points
-        const screenedStokeslet& G = kernel_;
+        // Direct sum of the regularised Stokeslets of all points (the
+        // membrane points are the first sources, ggemCoupling::update)
+        u = regularisedPairSum
+        (
+            kernel_, sources_, sourceForces_, x.size(),
+            distributed_ ? mine : boolList()
+        );
         forAll(x, p)
         {
-            if (!mine[p])
+            if (mine[p])
             {
-                continue;
+                u[p] += backgroundGradient_ & x[p];
             }
-            vector up = backgroundGradient_ & x[p];
-            forAll(sources_, i)
-            {
-                up += G.regularisedVelocity(x[p] - sources_[i], sourceForces_[i]);
-            }
-            u[p] = up;
         }
     }
     else

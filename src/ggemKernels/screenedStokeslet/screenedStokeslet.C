@@ -78,7 +78,10 @@ Foam::screenedStokeslet::screenedStokeslet
     cutoff_(cutoffFactor/alpha),
     c8_(1/(8*pi*eta)),
     localA_(),
-    localB_()
+    localB_(),
+    regularisedRange_(6.5/xi),
+    regularisedA_(),
+    regularisedB_()
 {
     if (eta <= 0 || alpha <= 0 || xi <= alpha || cutoffFactor <= 0)
     {
@@ -111,6 +114,31 @@ Foam::screenedStokeslet::screenedStokeslet
         },
         cutoff_,
         n
+    );
+
+    // G_xi at the same node spacing out to xi r = 6.5: erf(6.5) is 1 in
+    // double precision and exp(-6.5^2) 4e-19, so beyond it G_xi is the
+    // Stokeslet to the last bit
+    const label nReg = label(std::ceil(512*xi_*regularisedRange_));
+    regularisedA_ = radialTable
+    (
+        [this](const scalar r)
+        {
+            scalar A, B;
+            radial(xi_, r, A, B);
+            return c8_*A;
+        },
+        regularisedRange_,
+        nReg
+    );
+    regularisedB_ = radialTable
+    (
+        [this](const scalar r)
+        {
+            return c8_*radialBOverR2(xi_, r);
+        },
+        regularisedRange_,
+        nReg
     );
 }
 
@@ -188,15 +216,9 @@ Foam::vector Foam::screenedStokeslet::regularisedVelocity
     const vector& f
 ) const
 {
-    const scalar r2 = magSqr(r);
-    const scalar mr = std::sqrt(r2);
-    scalar A, B;
-    radial(xi_, mr, A, B);
-    if (mr < VSMALL)
-    {
-        return c8_*A*f;
-    }
-    return c8_*(A*f + (B/r2*(r & f))*r);
+    vector u(Zero), unused(Zero);
+    addRegularisedPair(r, magSqr(r), f, Zero, u, unused);
+    return u;
 }
 
 

@@ -56,7 +56,11 @@ Description
     The local velocity of the sums (localVelocity) takes the two radial
     functions of G_l from cubic tables (radialTable, node spacing
     1/(512 xi): relative error below 1e-11, unit-tested) instead of two erf
-    and two exp per pair; local() is the direct evaluation.
+    and two exp per pair; local() is the direct evaluation.  The free-space
+    velocity of G_xi (regularisedVelocity, addRegularisedPair) does the
+    same within xi r < 6.5 and takes the Stokeslet beyond, where
+    erf(xi r) = 1 and the exponential term is below 1e-17 of the other in
+    double precision; regularised() is the direct evaluation.
 
     The regularisation's error seen from a point at the distance h of a
     plane layer of uniform force density f (the tangent-plane limit of a
@@ -119,6 +123,12 @@ class screenedStokeslet
         //  [0, cutoff]: A(r) and B(r) (the coefficient of r r, not rhat rhat)
         radialTable localA_;
         radialTable localB_;
+
+        //- The same for G_xi on [0, regularisedRange_], the Stokeslet
+        //  beyond
+        scalar regularisedRange_;
+        radialTable regularisedA_;
+        radialTable regularisedB_;
 
 
 public:
@@ -212,8 +222,38 @@ public:
         //- G_xi: the total (regularised) flow, at r
         symmTensor regularised(const vector& r) const;
 
-        //- G_xi(r).f, no cut-off (the free-space flow of a regularised force)
+        //- G_xi(r).f, no cut-off (the free-space flow of a regularised
+        //  force), tabulated
         vector regularisedVelocity(const vector& r, const vector& f) const;
+
+        //- Both halves of a pair of G_xi at once: ui += G_xi(r).fj and
+        //  uj += G_xi(r).fi
+        inline void addRegularisedPair
+        (
+            const vector& r,
+            const scalar r2,
+            const vector& fj,
+            const vector& fi,
+            vector& ui,
+            vector& uj
+        ) const
+        {
+            scalar A, B;
+            if (r2 >= regularisedRange_*regularisedRange_)
+            {
+                const scalar inv = 1/std::sqrt(r2);
+                A = c8_*inv;
+                B = A*inv*inv;
+            }
+            else
+            {
+                const scalar mr = std::sqrt(r2);
+                A = regularisedA_(mr);
+                B = regularisedB_(mr);
+            }
+            ui += A*fj + (B*(r & fj))*r;
+            uj += A*fi + (B*(r & fi))*r;
+        }
 
         //- The singular Stokeslet (r > 0)
         symmTensor stokeslet(const vector& r) const;

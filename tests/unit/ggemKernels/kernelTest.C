@@ -1,6 +1,7 @@
 /*---------------------------------------------------------------------------*\
   ggemCapsuleFoam unit tests: the GGEM kernels (screened and regularised
-  Stokeslets, the tabulated local kernel, the cell list) against their
+  Stokeslets, the tabulated local and regularised kernels, the cell list,
+  the symmetric pair sums) against their
   closed forms, limits and brute force
 \*---------------------------------------------------------------------------*/
 
@@ -9,6 +10,7 @@
 #include "radialTable.H"
 #include "pointBins.H"
 #include "localPairSum.H"
+#include "regularisedPairSum.H"
 #include "mathematicalConstants.H"
 
 #include <random>
@@ -176,7 +178,6 @@ TEST_CASE("pointBins: the neighbours are those of brute force, any bin size", "[
 }
 
 
-// ************************************************************************* //
 
 
 TEST_CASE("localPairSum: the symmetric pair sum equals the one-sided sum, images included", "[kernels]")
@@ -252,3 +253,95 @@ TEST_CASE("localPairSum: the symmetric pair sum equals the one-sided sum, images
     CHECK(errSplit < 1e-13*size);
     CHECK(errPart > 1e-3*size);
 }
+
+
+TEST_CASE("screenedStokeslet: tabulated regularised velocity against the direct kernel", "[kernels]")
+{
+    // Within the table (xi r < 6.5), across its end and far beyond it
+    // (where it is the Stokeslet), relative to the kernel at that distance
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (const scalar xi : {2.0, 4.0, 9.0})
+    {
+        const screenedStokeslet G(0.8, 1.0, xi);
+        double errNear = 0, errFar = 0;
+        for (int k = 0; k < 20000; ++k)
+        {
+            vector r(u(gen), u(gen), u(gen));
+            const scalar d = (k % 2 ? 8.0/xi*std::abs(u(gen)) : 100*std::abs(u(gen)));
+            r *= d/max(mag(r), 1e-300);
+            const vector f(u(gen), u(gen), u(gen));
+            const symmTensor S(G.regularised(r));
+            const vector exact = S & f;
+            const double e = mag(G.regularisedVelocity(r, f) - exact)
+                /(maxAbs(S)*mag(f));
+            (xi*d < 6.5 ? errNear : errFar) = std::max(xi*d < 6.5 ? errNear : errFar, e);
+        }
+        INFO("xi " << xi << ": max error within xi r 6.5 " << errNear << ", beyond " << errFar);
+        CHECK(errNear < 1e-11);
+        CHECK(errFar < 1e-14);
+
+        // At r = 0: 4 xi/sqrt(pi)/(8 pi eta)
+        const vector f(0.3, -1, 0.7);
+        const vector uExact = 4*xi/std::sqrt(pi)/(8*pi*0.8)*f;
+        CHECK(mag(G.regularisedVelocity(vector::zero, f) - uExact) < 1e-12*mag(uExact));
+    }
+}
+
+
+TEST_CASE("regularisedPairSum: the symmetric pair sum equals the direct sum", "[kernels]")
+{
+    // 400 targets in a unit-radius shell (a membrane's spacing and beyond
+    // 6.5/xi) and three fixed sources that are not targets
+    const screenedStokeslet G(1.0, 1.0, 4.0);
+    std::mt19937 rng(5);
+    std::normal_distribution<double> n01(0, 1);
+    const label nTargets = 400, nSources = 403;
+    pointField y(nSources);
+    vectorField f(nSources);
+    forAll(y, i)
+    {
+        const vector d(n01(rng), n01(rng), n01(rng));
+        y[i] = (i < nTargets ? 1.0 : 1.5)*d/mag(d);
+        f[i] = vector(n01(rng), n01(rng), n01(rng));
+    }
+    const vectorField pair(regularisedPairSum(G, y, f, nTargets));
+    CHECK(pair.size() == nTargets);
+
+    double err = 0, size = 0;
+    for (label i = 0; i < nTargets; ++i)
+    {
+        vector one(Zero);
+        forAll(y, j)
+        {
+            one += G.regularised(y[i] - y[j]) & f[j];
+        }
+        err = std::max(err, double(mag(pair[i] - one)));
+        size = std::max(size, double(mag(one)));
+    }
+    INFO("max difference " << err << " of " << size);
+    CHECK(size > 0);
+    CHECK(err < 1e-11*size);
+
+    // Split by a mask (the ranks' capsules): the parts sum to the whole
+    boolList even(nTargets), odd(nTargets);
+    forAll(even, i)
+    {
+        even[i] = (i/50) % 2 == 0;
+        odd[i] = !even[i];
+    }
+    const vectorField a(regularisedPairSum(G, y, f, nTargets, even));
+    const vectorField b(regularisedPairSum(G, y, f, nTargets, odd));
+    double errSplit = 0, errPart = 0;
+    forAll(pair, i)
+    {
+        errSplit = std::max(errSplit, double(mag(a[i] + b[i] - pair[i])));
+        errPart = std::max(errPart, double(mag(a[i] - pair[i])));
+    }
+    INFO("split: " << errSplit << ", one part alone off by " << errPart);
+    CHECK(errSplit < 1e-13*size);
+    CHECK(errPart > 1e-3*size);
+}
+
+
+// ************************************************************************* //
