@@ -182,7 +182,7 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
             G.cutoff(),
             [&](const label celli, const vector&, const scalar r2)
             {
-                rho[celli] += G.screening(r2)*f;
+                rho[celli] += G.screeningWithinCutoff(r2)*f;
             }
         );
     }

@@ -81,7 +81,8 @@ Foam::screenedStokeslet::screenedStokeslet
     localB_(),
     regularisedRange_(6.5/xi),
     regularisedA_(),
-    regularisedB_()
+    regularisedB_(),
+    screeningTable_()
 {
     if (eta <= 0 || alpha <= 0 || xi <= alpha || cutoffFactor <= 0)
     {
@@ -140,6 +141,13 @@ Foam::screenedStokeslet::screenedStokeslet
         regularisedRange_,
         nReg
     );
+
+    screeningTable_ = radialTable
+    (
+        [this](const scalar r) { return screening(r*r); },
+        cutoff_,
+        n
+    );
 }
 
 
@@ -165,22 +173,6 @@ Foam::symmTensor Foam::screenedStokeslet::local(const vector& r) const
     }
     const scalar B = c8_*(Bx - Ba)/(mr*mr);
     return A*symmTensor::I + B*sqr(r);
-}
-
-
-Foam::vector Foam::screenedStokeslet::localVelocity
-(
-    const vector& r,
-    const vector& f
-) const
-{
-    const scalar r2 = magSqr(r);
-    if (r2 >= cutoff_*cutoff_)
-    {
-        return Zero;
-    }
-    const scalar mr = std::sqrt(r2);
-    return localA_(mr)*f + (localB_(mr)*(r & f))*r;
 }
 
 

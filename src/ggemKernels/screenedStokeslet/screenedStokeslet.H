@@ -53,8 +53,9 @@ Description
     Beyond the cut-off r_c = c/alpha (c = 4 by default) the local kernel is
     below 5e-7 of its near value and is neglected.
 
-    The local velocity of the sums (localVelocity) takes the two radial
-    functions of G_l from cubic tables (radialTable, node spacing
+    The local velocity of the sums (localVelocity) and the spreading's
+    weight g_alpha (screeningWithinCutoff) take the two radial
+    functions of G_l (and g_alpha) from cubic tables (radialTable, node spacing
     1/(512 xi): relative error below 1e-11, unit-tested) instead of two erf
     and two exp per pair; local() is the direct evaluation.  The free-space
     velocity of G_xi (regularisedVelocity, addRegularisedPair) does the
@@ -130,6 +131,9 @@ class screenedStokeslet
         radialTable regularisedA_;
         radialTable regularisedB_;
 
+        //- g_alpha on [0, cutoff]
+        radialTable screeningTable_;
+
 
 public:
 
@@ -188,11 +192,27 @@ public:
         //- Screening function g_alpha at squared distance r2 (eq. 3)
         scalar screening(const scalar r2) const;
 
+        //- The same from a cubic table, r2 below the squared cut-off (the
+        //  spreading's weight: one table lookup instead of an exp)
+        inline scalar screeningWithinCutoff(const scalar r2) const
+        {
+            return screeningTable_(std::sqrt(r2));
+        }
+
         //- Regularised local kernel G_xi - G_alpha at r
         symmTensor local(const vector& r) const;
 
         //- Local velocity G_l(r).f (zero beyond the cut-off)
-        vector localVelocity(const vector& r, const vector& f) const;
+        inline vector localVelocity(const vector& r, const vector& f) const
+        {
+            const scalar r2 = magSqr(r);
+            if (r2 >= cutoff_*cutoff_)
+            {
+                return Zero;
+            }
+            const scalar mr = std::sqrt(r2);
+            return localA_(mr)*f + (localB_(mr)*(r & f))*r;
+        }
 
         //- Both halves of a pair at once (G_l is even): ui += G_l(r).fj
         //  and uj += G_l(r).fi, one table lookup for the two

@@ -289,6 +289,26 @@ TEST_CASE("screenedStokeslet: tabulated regularised velocity against the direct 
 }
 
 
+TEST_CASE("screenedStokeslet: tabulated screening function against the closed form", "[kernels]")
+{
+    // The spreading's weight g_alpha within the cut-off, relative to g(0)
+    for (const scalar alpha : {0.5, 1.0, 2.0})
+    {
+        const screenedStokeslet G(1.0, alpha, 3*alpha);
+        const scalar g0 = G.screening(0);
+        double err = 0;
+        for (int k = 0; k <= 20000; ++k)
+        {
+            const scalar r = G.cutoff()*k/20000.0;
+            err = std::max(err, std::abs(G.screeningWithinCutoff(r*r) - G.screening(r*r))/g0);
+        }
+        INFO("alpha " << alpha << ": max error " << err << " of g(0)");
+        CHECK(err < 1e-11);
+        CHECK(g0 == Approx(2.5*alpha*alpha*alpha/std::pow(pi, 1.5)).epsilon(1e-14));
+    }
+}
+
+
 TEST_CASE("regularisedPairSum: the symmetric pair sum equals the direct sum", "[kernels]")
 {
     // 400 targets in a unit-radius shell (a membrane's spacing and beyond
