@@ -127,7 +127,10 @@ Foam::surfaceProjection::surfaceProjection
         }
     }
 
-    // The turned chart: both fields sampled at its grid, analysed
+    // The turned chart: both fields sampled at its grid (one series of six
+    // fields, the Legendre functions shared), analysed
+    std::vector<double> both(position_[0]);
+    both.insert(both.end(), density_[0].begin(), density_[0].end());
     for (int i = 0; i < nLat_; ++i)
     {
         for (int j = 0; j < nLon_; ++j)
@@ -135,19 +138,11 @@ Foam::surfaceProjection::surfaceProjection
             const label p = i*nLon_ + j;
             double t, ph;
             fromTurned(theta_[i], phi_[j], t, ph);
-            double v[3], d[3];
-            sphericalHarmonicSeries::evaluate
-            (
-                position_[0].data(), L_, 3, t, ph, v
-            );
-            sphericalHarmonicSeries::evaluate
-            (
-                density_[0].data(), L_, 3, t, ph, d
-            );
-            for (int k = 0; k < 3; ++k)
+            double v[6];
+            sphericalHarmonicSeries::evaluate(both.data(), L_, 6, t, ph, v);
+            for (int k = 0; k < 6; ++k)
             {
                 grid[k*np + p] = v[k];
-                grid[(3 + k)*np + p] = d[k];
             }
         }
     }
