@@ -203,16 +203,18 @@ void Foam::viscosityContrast::addDoubleLayers
         for (const vector& s : shifts_)
         {
             const bool self = (n == own && magSqr(s) == 0);
+            if (self && kept && r != reach::far)
+            {
+                kept->addApplied(q[gridFine][n], q[gridCoarse][n], c, v);
+                continue;
+            }
             forAll(x, i)
             {
                 if (self)
                 {
                     if (r != reach::far)
                     {
-                        v[i] +=
-                            c*(kept
-                              ? kept->apply(i, q[gridFine][n], q[gridCoarse][n][i])
-                              : W[gridFine].onSurface(x[i], q[gridCoarse][n][i]));
+                        v[i] += c*W[gridFine].onSurface(x[i], q[gridCoarse][n][i]);
                     }
                     continue;
                 }

@@ -52,34 +52,107 @@ void Foam::doubleLayerSelfOperator::update
     K_.resize(4*std::size_t(nTargets_)*std::size_t(nSources_));
     M_.setSize(nTargets_);
 
+    // The sources by component, so that the pairs of a target vectorise
+    const label nS = nSources_;
+    std::vector<double> src(6*std::size_t(nS));
+    double* sx = src.data();
+    double* sy = sx + nS;
+    double* sz = sy + nS;
+    double* nx = sz + nS;
+    double* ny = nx + nS;
+    double* nz = ny + nS;
+    for (label j = 0; j < nS; ++j)
+    {
+        sx[j] = sources[j].x();
+        sy[j] = sources[j].y();
+        sz[j] = sources[j].z();
+        nx[j] = nw[j].x();
+        ny[j] = nw[j].y();
+        nz[j] = nw[j].z();
+    }
+    const double c6 = doubleLayerPotential::c6();
+
     forAll(targets, i)
     {
-        const point& x0 = targets[i];
-        float* k = K_.data() + 4*std::size_t(i)*std::size_t(nSources_);
-        scalar mxx = 0, mxy = 0, mxz = 0, myy = 0, myz = 0, mzz = 0;
-        for (label j = 0; j < nSources_; ++j)
+        const double x0 = targets[i].x(), y0 = targets[i].y(), z0 = targets[i].z();
+        float* kx = K_.data() + 4*std::size_t(i)*std::size_t(nS);
+        float* ky = kx + nS;
+        float* kz = ky + nS;
+        float* ks = kz + nS;
+        double mxx = 0, mxy = 0, mxz = 0, myy = 0, myz = 0, mzz = 0;
+        #pragma omp simd reduction(+:mxx, mxy, mxz, myy, myz, mzz)
+        for (label j = 0; j < nS; ++j)
         {
-            // K_ij = s r r, kept as r and s; a coincident pair contributes
-            // nothing (branch-free: s of |r|^2 = 1, times 0)
-            const vector r(sources[j] - x0);
-            const scalar r2 = magSqr(r);
-            const bool apart = r2 > 1e-24;
-            const scalar s =
-                doubleLayerPotential::blockScale(r, nw[j], apart ? r2 : 1)
-               *(apart ? 1 : 0);
-            mxx += s*r.x()*r.x();
-            mxy += s*r.x()*r.y();
-            mxz += s*r.x()*r.z();
-            myy += s*r.y()*r.y();
-            myz += s*r.y()*r.z();
-            mzz += s*r.z()*r.z();
-            k[4*j] = float(r.x());
-            k[4*j + 1] = float(r.y());
-            k[4*j + 2] = float(r.z());
-            k[4*j + 3] = float(s);
+            // K_ij = s r r, kept as r and s (doubleLayerPotential::
+            // blockScale); a coincident pair contributes nothing
+            // (arithmetic, not a branch, so that the loop vectorises: s of
+            // |r|^2 + 1, times 0)
+            const double rx = sx[j] - x0, ry = sy[j] - y0, rz = sz[j] - z0;
+            const double r2 = rx*rx + ry*ry + rz*rz;
+            const double apart = (r2 > 1e-24);
+            const double d2 = r2 + (1 - apart);
+            const double s =
+                apart*c6*(rx*nx[j] + ry*ny[j] + rz*nz[j])
+               /(d2*d2*std::sqrt(d2));
+            mxx += s*rx*rx;
+            mxy += s*rx*ry;
+            mxz += s*rx*rz;
+            myy += s*ry*ry;
+            myz += s*ry*rz;
+            mzz += s*rz*rz;
+            kx[j] = float(rx);
+            ky[j] = float(ry);
+            kz[j] = float(rz);
+            ks[j] = float(s);
         }
         M_[i] = symmTensor(mxx, mxy, mxz, myy, myz, mzz);
     }
+}
+
+
+void Foam::doubleLayerSelfOperator::byComponent
+(
+    const UList<vector>& q,
+    std::vector<double>& qc
+) const
+{
+    const label nS = nSources_;
+    qc.resize(3*std::size_t(nS));
+    for (label j = 0; j < nS; ++j)
+    {
+        qc[j] = q[j].x();
+        qc[nS + j] = q[j].y();
+        qc[2*nS + j] = q[j].z();
+    }
+}
+
+
+Foam::vector Foam::doubleLayerSelfOperator::apply
+(
+    const label i,
+    const double* qc,
+    const vector& q0
+) const
+{
+    const label nS = nSources_;
+    const double* qx = qc;
+    const double* qy = qx + nS;
+    const double* qz = qy + nS;
+    const float* kx = K_.data() + 4*std::size_t(i)*std::size_t(nS);
+    const float* ky = kx + nS;
+    const float* kz = ky + nS;
+    const float* ks = kz + nS;
+    double ax = 0, ay = 0, az = 0;
+    #pragma omp simd reduction(+:ax, ay, az)
+    for (label j = 0; j < nS; ++j)
+    {
+        const double rx = kx[j], ry = ky[j], rz = kz[j];
+        const double t = ks[j]*(rx*qx[j] + ry*qy[j] + rz*qz[j]);
+        ax += t*rx;
+        ay += t*ry;
+        az += t*rz;
+    }
+    return vector(ax, ay, az) - (M_[i] & q0) - q0;
 }
 
 
@@ -90,34 +163,26 @@ Foam::vector Foam::doubleLayerSelfOperator::apply
     const vector& q0
 ) const
 {
-    // Two interleaved sums: the additions of consecutive pairs do not wait
-    // on each other
-    const float* k = K_.data() + 4*std::size_t(i)*std::size_t(nSources_);
-    scalar ax = 0, ay = 0, az = 0, bx = 0, by = 0, bz = 0;
-    label j = 0;
-    for (; j + 1 < nSources_; j += 2, k += 8)
+    std::vector<double> qc;
+    byComponent(q, qc);
+    return apply(i, qc.data(), q0);
+}
+
+
+void Foam::doubleLayerSelfOperator::addApplied
+(
+    const UList<vector>& q,
+    const UList<vector>& q0,
+    const scalar c,
+    UList<vector>& v
+) const
+{
+    std::vector<double> qc;
+    byComponent(q, qc);
+    for (label i = 0; i < nTargets_; ++i)
     {
-        const vector& u = q[j];
-        const vector& v = q[j + 1];
-        const scalar t = k[3]*(k[0]*u.x() + k[1]*u.y() + k[2]*u.z());
-        const scalar w = k[7]*(k[4]*v.x() + k[5]*v.y() + k[6]*v.z());
-        ax += t*k[0];
-        ay += t*k[1];
-        az += t*k[2];
-        bx += w*k[4];
-        by += w*k[5];
-        bz += w*k[6];
+        v[i] += c*apply(i, qc.data(), q0[i]);
     }
-    for (; j < nSources_; ++j, k += 4)
-    {
-        const vector& u = q[j];
-        const scalar t = k[3]*(k[0]*u.x() + k[1]*u.y() + k[2]*u.z());
-        ax += t*k[0];
-        ay += t*k[1];
-        az += t*k[2];
-    }
-    const scalar sx = ax + bx, sy = ay + by, sz = az + bz;
-    return vector(sx, sy, sz) - (M_[i] & q0) - q0;
 }
 
 

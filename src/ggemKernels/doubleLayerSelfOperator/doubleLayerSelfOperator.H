@@ -33,7 +33,10 @@ Description
     An iterative solve applies the operator many times to one geometry:
     kept, each application is one rank-one block K_ij = s_ij r_ij r_ij per
     pair, (s r (r . q)), instead of the kernel's distance, power and
-    products.  r and s are stored in single precision (16 bytes a pair; the
+    products.  Each target's pairs are stored by component (r_x, r_y, r_z,
+    s of all sources in turn) and summed in double with the density by
+    component, so that the loops over the sources vectorise (omp simd).
+    r and s are stored in single precision (16 bytes a pair; the
     rounding, about 1e-7 of each term, is below the tolerance of the solves
     it serves), the sums and M in double.  q_i is
     the density at target i, q_j at the sources (another grid of the same
@@ -70,11 +73,25 @@ class doubleLayerSelfOperator
         label nTargets_;
         label nSources_;
 
-        //- K_ij = s_ij r_ij r_ij as (r_x r_y r_z s), target-major
+        //- K_ij = s_ij r_ij r_ij: per target, r_x, r_y, r_z and s of the
+        //  sources in turn
         std::vector<float> K_;
 
         //- M_i
         List<symmTensor> M_;
+
+
+    // Private Member Functions
+
+        //- The sources' density by component (x of all, then y, then z)
+        void byComponent
+        (
+            const UList<vector>& q,
+            std::vector<double>& qc
+        ) const;
+
+        //- W[q] at target i, the density by component
+        vector apply(const label i, const double* qc, const vector& q0) const;
 
 
 public:
@@ -123,6 +140,16 @@ public:
             const label i,
             const UList<vector>& q,
             const vector& q0
+        ) const;
+
+        //- v_i += c W[q](x_i) at every target, q0 the targets' density
+        //  (one reordering of q for all targets)
+        void addApplied
+        (
+            const UList<vector>& q,
+            const UList<vector>& q0,
+            const scalar c,
+            UList<vector>& v
         ) const;
 };
 
