@@ -19,7 +19,9 @@ Foam::doubleLayerSelfOperator::doubleLayerSelfOperator()
 :
     nTargets_(0),
     nSources_(0),
-    K_(),
+    s_(),
+    targets_(),
+    sources_(),
     M_()
 {}
 
@@ -49,16 +51,18 @@ void Foam::doubleLayerSelfOperator::update
     nTargets_ = targets.size();
     nSources_ = sources.size();
     // The storage of the last geometry is reused: every entry is written
-    K_.resize(4*std::size_t(nTargets_)*std::size_t(nSources_));
+    s_.resize(std::size_t(nTargets_)*std::size_t(nSources_));
     M_.setSize(nTargets_);
+    targets_ = targets;
 
     // The sources by component, so that the pairs of a target vectorise
     const label nS = nSources_;
-    std::vector<double> src(6*std::size_t(nS));
-    double* sx = src.data();
+    sources_.resize(3*std::size_t(nS));
+    std::vector<double> normals(3*std::size_t(nS));
+    double* sx = sources_.data();
     double* sy = sx + nS;
     double* sz = sy + nS;
-    double* nx = sz + nS;
+    double* nx = normals.data();
     double* ny = nx + nS;
     double* nz = ny + nS;
     for (label j = 0; j < nS; ++j)
@@ -75,18 +79,14 @@ void Foam::doubleLayerSelfOperator::update
     forAll(targets, i)
     {
         const double x0 = targets[i].x(), y0 = targets[i].y(), z0 = targets[i].z();
-        float* kx = K_.data() + 4*std::size_t(i)*std::size_t(nS);
-        float* ky = kx + nS;
-        float* kz = ky + nS;
-        float* ks = kz + nS;
+        float* si = s_.data() + std::size_t(i)*std::size_t(nS);
         double mxx = 0, mxy = 0, mxz = 0, myy = 0, myz = 0, mzz = 0;
         #pragma omp simd reduction(+:mxx, mxy, mxz, myy, myz, mzz)
         for (label j = 0; j < nS; ++j)
         {
-            // K_ij = s r r, kept as r and s (doubleLayerPotential::
-            // blockScale); a coincident pair contributes nothing
-            // (arithmetic, not a branch, so that the loop vectorises: s of
-            // |r|^2 + 1, times 0)
+            // s of doubleLayerPotential::blockScale; a coincident pair
+            // contributes nothing (arithmetic, not a branch, so that the
+            // loop vectorises: s of |r|^2 + 1, times 0)
             const double rx = sx[j] - x0, ry = sy[j] - y0, rz = sz[j] - z0;
             const double r2 = rx*rx + ry*ry + rz*rz;
             const double apart = (r2 > 1e-24);
@@ -100,10 +100,7 @@ void Foam::doubleLayerSelfOperator::update
             myy += s*ry*ry;
             myz += s*ry*rz;
             mzz += s*rz*rz;
-            kx[j] = float(rx);
-            ky[j] = float(ry);
-            kz[j] = float(rz);
-            ks[j] = float(s);
+            si[j] = float(s);
         }
         M_[i] = symmTensor(mxx, mxy, mxz, myy, myz, mzz);
     }
@@ -138,16 +135,17 @@ Foam::vector Foam::doubleLayerSelfOperator::apply
     const double* qx = qc;
     const double* qy = qx + nS;
     const double* qz = qy + nS;
-    const float* kx = K_.data() + 4*std::size_t(i)*std::size_t(nS);
-    const float* ky = kx + nS;
-    const float* kz = ky + nS;
-    const float* ks = kz + nS;
+    const double* sx = sources_.data();
+    const double* sy = sx + nS;
+    const double* sz = sy + nS;
+    const float* si = s_.data() + std::size_t(i)*std::size_t(nS);
+    const double x0 = targets_[i].x(), y0 = targets_[i].y(), z0 = targets_[i].z();
     double ax = 0, ay = 0, az = 0;
     #pragma omp simd reduction(+:ax, ay, az)
     for (label j = 0; j < nS; ++j)
     {
-        const double rx = kx[j], ry = ky[j], rz = kz[j];
-        const double t = ks[j]*(rx*qx[j] + ry*qy[j] + rz*qz[j]);
+        const double rx = sx[j] - x0, ry = sy[j] - y0, rz = sz[j] - z0;
+        const double t = si[j]*(rx*qx[j] + ry*qy[j] + rz*qz[j]);
         ax += t*rx;
         ay += t*ry;
         az += t*rz;

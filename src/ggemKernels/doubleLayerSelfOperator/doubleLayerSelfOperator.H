@@ -32,13 +32,13 @@ Description
     contributes nothing, as there).
     An iterative solve applies the operator many times to one geometry:
     kept, each application is one rank-one block K_ij = s_ij r_ij r_ij per
-    pair, (s r (r . q)), instead of the kernel's distance, power and
-    products.  Each target's pairs are stored by component (r_x, r_y, r_z,
-    s of all sources in turn) and summed in double with the density by
-    component, so that the loops over the sources vectorise (omp simd).
-    r and s are stored in single precision (16 bytes a pair; the
-    rounding, about 1e-7 of each term, is below the tolerance of the solves
-    it serves), the sums and M in double.  q_i is
+    pair, (s r (r . q)), instead of the kernel's power and division.  Only
+    s is stored, in single precision (4 bytes a pair; the rounding, about
+    6e-8 of each term, is below the tolerance of the solves it serves); r
+    is the difference of the points, kept in double by component, and the
+    sums and M are in double.  The loops over the sources vectorise (omp
+    simd): each target's s in turn, the points and the density by
+    component.  q_i is
     the density at target i, q_j at the sources (another grid of the same
     surface).  Plain numerical kernel: no mesh.
 
@@ -73,9 +73,13 @@ class doubleLayerSelfOperator
         label nTargets_;
         label nSources_;
 
-        //- K_ij = s_ij r_ij r_ij: per target, r_x, r_y, r_z and s of the
-        //  sources in turn
-        std::vector<float> K_;
+        //- s_ij of K_ij = s_ij r_ij r_ij, target-major
+        std::vector<float> s_;
+
+        //- The targets, and the sources by component (x of all, then y,
+        //  then z)
+        List<point> targets_;
+        std::vector<double> sources_;
 
         //- M_i
         List<symmTensor> M_;
@@ -116,7 +120,7 @@ public:
         //- Bytes the pairs take for nTargets x nSources
         static double bytes(const label nTargets, const label nSources)
         {
-            return 16.0*double(nTargets)*double(nSources);
+            return 4.0*double(nTargets)*double(nSources);
         }
 
         //- Keep another geometry, reusing the storage (a solve per step

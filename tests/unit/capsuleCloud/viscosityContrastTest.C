@@ -119,7 +119,7 @@ TEST_CASE("double layer kept: the principal value of onSurface",
     const doubleLayerSelfOperator K(targets.x, fine.x, fine.nw);
     REQUIRE(K.valid());
     CHECK(doubleLayerSelfOperator::bytes(targets.x.size(), fine.x.size())
-          == 16.0*targets.x.size()*fine.x.size());
+          == 4.0*targets.x.size()*fine.x.size());
 
     scalar worst = 0, scale = 0, worstRigid = 0;
     forAll(targets.x, i)
