@@ -369,8 +369,9 @@ Foam::restartedGMRES::result Foam::viscosityContrast::solve
 
     // Each owned membrane's own layer kept through the solve, as the
     // memory allows (the largest part of an application of A); the storage
-    // of the step before is reused (allocating and first touching 17 MB a
-    // membrane each step cost more than filling it)
+    // of the step before is reused (allocating and first touching the
+    // pairs' storage each step, 4 MB a membrane at N 16, cost more than
+    // filling it)
     selfOps_.setSize(nc);
     double budget = 1048576.0*selfOperatorMemory_;
     forAll(capsules, ci)
