@@ -122,7 +122,13 @@ public:
             const scalar r2
         )
         {
-            return c6()*(r & nw)/(r2*r2*std::sqrt(r2));
+            return blockScale(r & nw, r2);
+        }
+
+        //- The same from r.(n w) and |r|^2 (for loops over components)
+        static scalar blockScale(const scalar rDotNw, const scalar r2)
+        {
+            return c6()*rDotNw/(r2*r2*std::sqrt(r2));
         }
 
         //- W[q] at a point x0 of the surface whose density there is q0

@@ -74,7 +74,6 @@ void Foam::doubleLayerSelfOperator::update
         ny[j] = nw[j].y();
         nz[j] = nw[j].z();
     }
-    const double c6 = doubleLayerPotential::c6();
 
     forAll(targets, i)
     {
@@ -91,9 +90,10 @@ void Foam::doubleLayerSelfOperator::update
             const double r2 = rx*rx + ry*ry + rz*rz;
             const double apart = (r2 > 1e-24);
             const double d2 = r2 + (1 - apart);
-            const double s =
-                apart*c6*(rx*nx[j] + ry*ny[j] + rz*nz[j])
-               /(d2*d2*std::sqrt(d2));
+            const double s = apart*doubleLayerPotential::blockScale
+            (
+                rx*nx[j] + ry*ny[j] + rz*nz[j], d2
+            );
             mxx += s*rx*rx;
             mxy += s*rx*ry;
             mxz += s*rx*rz;

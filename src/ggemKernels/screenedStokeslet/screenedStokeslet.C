@@ -208,9 +208,9 @@ Foam::vector Foam::screenedStokeslet::regularisedVelocity
     const vector& f
 ) const
 {
-    vector u(Zero), unused(Zero);
-    addRegularisedPair(r, magSqr(r), f, Zero, u, unused);
-    return u;
+    scalar A, B;
+    regularisedRadial(magSqr(r), A, B);
+    return A*f + (B*(r & f))*r;
 }
 
 

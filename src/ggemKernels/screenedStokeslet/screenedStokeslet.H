@@ -135,6 +135,57 @@ class screenedStokeslet
         radialTable screeningTable_;
 
 
+    // Private Member Functions
+
+        //- G_l = A I + B r r at |r|^2 = r2 from the tables; false (and
+        //  nothing set) beyond the cut-off
+        inline bool localRadial(const scalar r2, scalar& A, scalar& B) const
+        {
+            if (r2 >= cutoff_*cutoff_)
+            {
+                return false;
+            }
+            const scalar mr = std::sqrt(r2);
+            A = localA_(mr);
+            B = localB_(mr);
+            return true;
+        }
+
+        //- G_xi = A I + B r r at |r|^2 = r2: the tables within
+        //  regularisedRange_, the Stokeslet beyond
+        inline void regularisedRadial(const scalar r2, scalar& A, scalar& B) const
+        {
+            if (r2 >= regularisedRange_*regularisedRange_)
+            {
+                const scalar inv = 1/std::sqrt(r2);
+                A = c8_*inv;
+                B = A*inv*inv;
+            }
+            else
+            {
+                const scalar mr = std::sqrt(r2);
+                A = regularisedA_(mr);
+                B = regularisedB_(mr);
+            }
+        }
+
+        //- ui += (A I + B r r).fj and uj += (A I + B r r).fi
+        static inline void addPair
+        (
+            const scalar A,
+            const scalar B,
+            const vector& r,
+            const vector& fj,
+            const vector& fi,
+            vector& ui,
+            vector& uj
+        )
+        {
+            ui += A*fj + (B*(r & fj))*r;
+            uj += A*fi + (B*(r & fi))*r;
+        }
+
+
 public:
 
     // Static Member Functions
@@ -205,13 +256,12 @@ public:
         //- Local velocity G_l(r).f (zero beyond the cut-off)
         inline vector localVelocity(const vector& r, const vector& f) const
         {
-            const scalar r2 = magSqr(r);
-            if (r2 >= cutoff_*cutoff_)
+            scalar A, B;
+            if (!localRadial(magSqr(r), A, B))
             {
                 return Zero;
             }
-            const scalar mr = std::sqrt(r2);
-            return localA_(mr)*f + (localB_(mr)*(r & f))*r;
+            return A*f + (B*(r & f))*r;
         }
 
         //- Both halves of a pair at once (G_l is even): ui += G_l(r).fj
@@ -226,14 +276,11 @@ public:
             vector& uj
         ) const
         {
-            if (r2 >= cutoff_*cutoff_)
+            scalar A, B;
+            if (localRadial(r2, A, B))
             {
-                return;
+                addPair(A, B, r, fj, fi, ui, uj);
             }
-            const scalar mr = std::sqrt(r2);
-            const scalar A = localA_(mr), B = localB_(mr);
-            ui += A*fj + (B*(r & fj))*r;
-            uj += A*fi + (B*(r & fi))*r;
         }
 
         //- G_alpha: the flow of the global forcing f g_alpha, at r
@@ -259,20 +306,8 @@ public:
         ) const
         {
             scalar A, B;
-            if (r2 >= regularisedRange_*regularisedRange_)
-            {
-                const scalar inv = 1/std::sqrt(r2);
-                A = c8_*inv;
-                B = A*inv*inv;
-            }
-            else
-            {
-                const scalar mr = std::sqrt(r2);
-                A = regularisedA_(mr);
-                B = regularisedB_(mr);
-            }
-            ui += A*fj + (B*(r & fj))*r;
-            uj += A*fi + (B*(r & fi))*r;
+            regularisedRadial(r2, A, B);
+            addPair(A, B, r, fj, fi, ui, uj);
         }
 
         //- The singular Stokeslet (r > 0)
