@@ -13,6 +13,89 @@ License
 #include "doubleLayerSelfOperator.H"
 #include "doubleLayerPotential.H"
 
+// * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
+
+// The two pair loops are compiled twice, for x86-64-v3 (AVX2 and FMA: four
+// doubles a lane group instead of SSE2's two) and the baseline, and the
+// loader picks the version the processor runs (GCC's target_clones, an
+// ifunc): a portable binary that uses the wider vectors where they exist
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+    #define GGEM_PAIR_LOOP_CLONES \
+        __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+    #define GGEM_PAIR_LOOP_CLONES
+#endif
+
+namespace Foam
+{
+
+// s_ij for one target's sources, and M_i's six components
+GGEM_PAIR_LOOP_CLONES
+static void keepTargetPairs
+(
+    const label nS,
+    const double x0, const double y0, const double z0,
+    const double* sx, const double* sy, const double* sz,
+    const double* nx, const double* ny, const double* nz,
+    float* si,
+    double m[6]
+)
+{
+    double mxx = 0, mxy = 0, mxz = 0, myy = 0, myz = 0, mzz = 0;
+    #pragma omp simd reduction(+:mxx, mxy, mxz, myy, myz, mzz)
+    for (label j = 0; j < nS; ++j)
+    {
+        // s of doubleLayerPotential::blockScale; a coincident pair
+        // contributes nothing (arithmetic, not a branch, so that the loop
+        // vectorises: s of |r|^2 + 1, times 0)
+        const double rx = sx[j] - x0, ry = sy[j] - y0, rz = sz[j] - z0;
+        const double r2 = rx*rx + ry*ry + rz*rz;
+        const double apart = (r2 > 1e-24);
+        const double d2 = r2 + (1 - apart);
+        const double s = apart*doubleLayerPotential::blockScale
+        (
+            rx*nx[j] + ry*ny[j] + rz*nz[j], d2
+        );
+        mxx += s*rx*rx;
+        mxy += s*rx*ry;
+        mxz += s*rx*rz;
+        myy += s*ry*ry;
+        myz += s*ry*rz;
+        mzz += s*rz*rz;
+        si[j] = float(s);
+    }
+    m[0] = mxx; m[1] = mxy; m[2] = mxz; m[3] = myy; m[4] = myz; m[5] = mzz;
+}
+
+
+// sum_j s_ij r_ij (r_ij . q_j) for one target
+GGEM_PAIR_LOOP_CLONES
+static void sumTargetPairs
+(
+    const label nS,
+    const double x0, const double y0, const double z0,
+    const double* sx, const double* sy, const double* sz,
+    const double* qx, const double* qy, const double* qz,
+    const float* si,
+    double a[3]
+)
+{
+    double ax = 0, ay = 0, az = 0;
+    #pragma omp simd reduction(+:ax, ay, az)
+    for (label j = 0; j < nS; ++j)
+    {
+        const double rx = sx[j] - x0, ry = sy[j] - y0, rz = sz[j] - z0;
+        const double t = si[j]*(rx*qx[j] + ry*qy[j] + rz*qz[j]);
+        ax += t*rx;
+        ay += t*ry;
+        az += t*rz;
+    }
+    a[0] = ax; a[1] = ay; a[2] = az;
+}
+
+} // End namespace Foam
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::doubleLayerSelfOperator::doubleLayerSelfOperator()
@@ -77,32 +160,14 @@ void Foam::doubleLayerSelfOperator::update
 
     forAll(targets, i)
     {
-        const double x0 = targets[i].x(), y0 = targets[i].y(), z0 = targets[i].z();
-        float* si = s_.data() + std::size_t(i)*std::size_t(nS);
-        double mxx = 0, mxy = 0, mxz = 0, myy = 0, myz = 0, mzz = 0;
-        #pragma omp simd reduction(+:mxx, mxy, mxz, myy, myz, mzz)
-        for (label j = 0; j < nS; ++j)
-        {
-            // s of doubleLayerPotential::blockScale; a coincident pair
-            // contributes nothing (arithmetic, not a branch, so that the
-            // loop vectorises: s of |r|^2 + 1, times 0)
-            const double rx = sx[j] - x0, ry = sy[j] - y0, rz = sz[j] - z0;
-            const double r2 = rx*rx + ry*ry + rz*rz;
-            const double apart = (r2 > 1e-24);
-            const double d2 = r2 + (1 - apart);
-            const double s = apart*doubleLayerPotential::blockScale
-            (
-                rx*nx[j] + ry*ny[j] + rz*nz[j], d2
-            );
-            mxx += s*rx*rx;
-            mxy += s*rx*ry;
-            mxz += s*rx*rz;
-            myy += s*ry*ry;
-            myz += s*ry*rz;
-            mzz += s*rz*rz;
-            si[j] = float(s);
-        }
-        M_[i] = symmTensor(mxx, mxy, mxz, myy, myz, mzz);
+        double m[6];
+        keepTargetPairs
+        (
+            nS, targets[i].x(), targets[i].y(), targets[i].z(),
+            sx, sy, sz, nx, ny, nz,
+            s_.data() + std::size_t(i)*std::size_t(nS), m
+        );
+        M_[i] = symmTensor(m[0], m[1], m[2], m[3], m[4], m[5]);
     }
 }
 
@@ -138,19 +203,14 @@ Foam::vector Foam::doubleLayerSelfOperator::apply
     const double* sx = sources_.data();
     const double* sy = sx + nS;
     const double* sz = sy + nS;
-    const float* si = s_.data() + std::size_t(i)*std::size_t(nS);
-    const double x0 = targets_[i].x(), y0 = targets_[i].y(), z0 = targets_[i].z();
-    double ax = 0, ay = 0, az = 0;
-    #pragma omp simd reduction(+:ax, ay, az)
-    for (label j = 0; j < nS; ++j)
-    {
-        const double rx = sx[j] - x0, ry = sy[j] - y0, rz = sz[j] - z0;
-        const double t = si[j]*(rx*qx[j] + ry*qy[j] + rz*qz[j]);
-        ax += t*rx;
-        ay += t*ry;
-        az += t*rz;
-    }
-    return vector(ax, ay, az) - (M_[i] & q0) - q0;
+    double a[3];
+    sumTargetPairs
+    (
+        nS, targets_[i].x(), targets_[i].y(), targets_[i].z(),
+        sx, sy, sz, qx, qy, qz,
+        s_.data() + std::size_t(i)*std::size_t(nS), a
+    );
+    return vector(a[0], a[1], a[2]) - (M_[i] & q0) - q0;
 }
 
 
