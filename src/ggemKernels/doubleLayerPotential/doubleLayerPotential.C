@@ -12,8 +12,80 @@ License
 
 #include "doubleLayerPotential.H"
 #include "mathematicalConstants.H"
+#include "pairLoopClones.H"
 
+#include <algorithm>
 #include <cmath>
+
+// * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+// offSurface's one pass over the layer (c: 9 n values by component) for the
+// target x0: sum (q.r) s r, M = sum s r r and the smallest |r|^2; returns
+// the first point at that distance (n if none is found)
+GGEM_PAIR_LOOP_CLONES
+static label offSurfaceSums
+(
+    const label n,
+    const double* c,
+    const double x0, const double y0, const double z0,
+    double v[3],
+    double M[6]
+)
+{
+    const double* px = c;
+    const double* py = px + n;
+    const double* pz = py + n;
+    const double* nx = pz + n;
+    const double* ny = nx + n;
+    const double* nz = ny + n;
+    const double* qx = nz + n;
+    const double* qy = qx + n;
+    const double* qz = qy + n;
+    double vx = 0, vy = 0, vz = 0;
+    double mxx = 0, mxy = 0, mxz = 0, myy = 0, myz = 0, mzz = 0;
+    double nearest2 = VGREAT;
+    #pragma omp simd reduction(+:vx, vy, vz, mxx, mxy, mxz, myy, myz, mzz) \
+        reduction(min:nearest2)
+    for (label j = 0; j < n; ++j)
+    {
+        const double rx = px[j] - x0, ry = py[j] - y0, rz = pz[j] - z0;
+        const double r2 = rx*rx + ry*ry + rz*rz;
+        const double s = doubleLayerPotential::blockScale
+        (
+            rx*nx[j] + ry*ny[j] + rz*nz[j], r2
+        );
+        const double t = s*(qx[j]*rx + qy[j]*ry + qz[j]*rz);
+        vx += t*rx;
+        vy += t*ry;
+        vz += t*rz;
+        mxx += s*rx*rx;
+        mxy += s*rx*ry;
+        mxz += s*rx*rz;
+        myy += s*ry*ry;
+        myz += s*ry*rz;
+        mzz += s*rz*rz;
+        nearest2 = std::min(nearest2, r2);
+    }
+    v[0] = vx; v[1] = vy; v[2] = vz;
+    M[0] = mxx; M[1] = mxy; M[2] = mxz; M[3] = myy; M[4] = myz; M[5] = mzz;
+
+    // The nearest point: the first whose |r|^2, computed as above, is the
+    // smallest (a second pass, a minimum again, so that it vectorises too)
+    label nearest = n;
+    #pragma omp simd reduction(min:nearest)
+    for (label j = 0; j < n; ++j)
+    {
+        const double rx = px[j] - x0, ry = py[j] - y0, rz = pz[j] - z0;
+        const double r2 = rx*rx + ry*ry + rz*rz;
+        nearest = std::min(nearest, r2 == nearest2 ? j : n);
+    }
+    return nearest;
+}
+
+} // End namespace Foam
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -26,8 +98,21 @@ Foam::doubleLayerPotential::doubleLayerPotential
 :
     x_(x),
     nw_(nw),
-    q_(q)
-{}
+    q_(q),
+    byComponent_(9*std::size_t(x.size()))
+{
+    const label n = x.size();
+    double* c = byComponent_.data();
+    for (label j = 0; j < n; ++j)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            c[d*n + j] = x[j][d];
+            c[(3 + d)*n + j] = nw[j][d];
+            c[(6 + d)*n + j] = q[j][d];
+        }
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -86,24 +171,33 @@ Foam::vector Foam::doubleLayerPotential::offSurface
 {
     // One pass: the sum of q.T.n, the identity's integral M and the nearest
     // point; W = sum - q_near.M (M is 0 outside to the quadrature's error)
-    vector v(Zero);
-    symmTensor M(Zero);
-    scalar nearest2 = GREAT;
-    label nearest = -1;
-    forAll(x_, j)
+    const label n = x_.size();
+    if (n == 0)
     {
-        const vector r(x_[j] + shift - x0);
-        const scalar r2 = magSqr(r);
-        const scalar s = blockScale(r, nw_[j], r2);
-        v += (s*(q_[j] & r))*r;
-        M += s*sqr(r);
-        if (r2 < nearest2)
+        return Zero;
+    }
+    const point y0(x0 - shift);
+    double v[3], M[6];
+    label nearest =
+        offSurfaceSums(n, byComponent_.data(), y0.x(), y0.y(), y0.z(), v, M);
+    if (nearest == n)
+    {
+        // Not found again: the two passes rounded |r|^2 differently (a
+        // contraction in one and not the other); the scalar search
+        scalar nearest2 = VGREAT;
+        forAll(x_, j)
         {
-            nearest2 = r2;
-            nearest = j;
+            const scalar r2 = magSqr(x_[j] - y0);
+            if (r2 < nearest2)
+            {
+                nearest2 = r2;
+                nearest = j;
+            }
         }
     }
-    return nearest < 0 ? v : v - (q_[nearest] & M);
+    return
+        vector(v[0], v[1], v[2])
+      - (q_[nearest] & symmTensor(M[0], M[1], M[2], M[3], M[4], M[5]));
 }
 
 

@@ -43,7 +43,10 @@ Description
     gives -q on S and 0 outside: its integrand vanishes pointwise.
 
     The density is given at quadrature points x_j with area vectors
-    n_j w_j.  Plain numerical kernel: OpenFOAM vector types only, no mesh.
+    n_j w_j.  offSurface, evaluated at every wall face and at the other
+    membranes' points, runs over a copy of the layer by component, its
+    loop vectorised (GGEM_PAIR_LOOP_CLONES).  Plain numerical kernel:
+    OpenFOAM vector types only, no mesh.
 
 SourceFiles
     doubleLayerPotential.C
@@ -59,6 +62,8 @@ SourceFiles
 #include "symmTensor.H"
 #include "point.H"
 #include "UList.H"
+
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -77,6 +82,10 @@ class doubleLayerPotential
         const UList<point>& x_;
         const UList<vector>& nw_;
         const UList<vector>& q_;
+
+        //- The same by component, for the vectorised loop of offSurface:
+        //  x, y, z of the points, then of n w, then of q (9 n values)
+        std::vector<double> byComponent_;
 
 
 public:

@@ -12,19 +12,11 @@ License
 
 #include "doubleLayerSelfOperator.H"
 #include "doubleLayerPotential.H"
+#include "pairLoopClones.H"
 
 // * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
 
-// The two pair loops are compiled twice, for x86-64-v3 (AVX2 and FMA: four
-// doubles a lane group instead of SSE2's two) and the baseline, and the
-// loader picks the version the processor runs (GCC's target_clones, an
-// ifunc): a portable binary that uses the wider vectors where they exist
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-    #define GGEM_PAIR_LOOP_CLONES \
-        __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-    #define GGEM_PAIR_LOOP_CLONES
-#endif
+// The pair loops: GGEM_PAIR_LOOP_CLONES (AVX2 where the processor has it)
 
 namespace Foam
 {

@@ -89,6 +89,66 @@ TEST_CASE("double layer of a constant density: -2 inside, 0 outside",
 }
 
 
+TEST_CASE("double layer off the surface: the vectorised pass against the sum",
+          "[viscosityContrast]")
+{
+    // offSurface (one vectorised pass, the nearest point found by a second)
+    // against the plain sum of the kernel less q_near . M, M and the
+    // nearest point taken here pair by pair; targets near the surface (the
+    // subtraction matters), far, and a shifted image. The ellipsoid
+    // 1:1.3:2 at N 16 on its fine grid, a non-rigid density
+    const referenceShapes::ellipsoid e(vector(1, 1.3, 2));
+    autoPtr<capsule> c(newCapsule(e, 16, 5));
+    const layerOf l(c->membrane().fineGeometry());
+    vectorField q(l.x.size());
+    forAll(q, p)
+    {
+        const point& x = l.x[p];
+        q[p] = vector(0.5*x.y() + 0.2*sqr(x.z()), -0.3*x.z(), 0.3*x.x()*x.y());
+    }
+    const doubleLayerPotential W(l.x, l.nw, q);
+    const vector shift(0, 0, 5);
+    scalar worst = 0;
+    label n = 0;
+    for (const scalar h : {1.02, 1.1, 1.5, 4.0})
+    {
+        forAll(l.x, p)
+        {
+            if (p % 97)
+            {
+                continue;
+            }
+            for (const vector& s : {vector(Zero), shift})
+            {
+                const point x0(h*l.x[p] + s);
+                vector sum(Zero);
+                symmTensor M(Zero);
+                label nearest = -1;
+                scalar nearest2 = GREAT;
+                forAll(l.x, j)
+                {
+                    const vector r(l.x[j] + s - x0);
+                    sum += doubleLayerPotential::kernel(r, q[j], l.nw[j]);
+                    M += doubleLayerPotential::block(r, l.nw[j]);
+                    if (magSqr(r) < nearest2)
+                    {
+                        nearest2 = magSqr(r);
+                        nearest = j;
+                    }
+                }
+                const vector direct(sum - (q[nearest] & M));
+                worst = max(worst, mag(W.offSurface(x0, s) - direct)/mag(direct));
+                ++n;
+            }
+        }
+    }
+    std::cout << "double layer off the surface: max relative |vectorised - sum| "
+        << worst << " over " << n << " targets" << std::endl;
+    CHECK(n > 100);
+    CHECK(worst < 1e-10);
+}
+
+
 TEST_CASE("double layer kept: the principal value of onSurface",
           "[viscosityContrast]")
 {
