@@ -77,11 +77,9 @@ Foam::screenedStokeslet::screenedStokeslet
     xi_(xi),
     cutoff_(cutoffFactor/alpha),
     c8_(1/(8*pi*eta)),
-    localA_(),
-    localB_(),
+    local_(),
     regularisedRange_(6.5/xi),
-    regularisedA_(),
-    regularisedB_(),
+    regularised_(),
     screeningTable_()
 {
     if (eta <= 0 || alpha <= 0 || xi <= alpha || cutoffFactor <= 0)
@@ -95,7 +93,7 @@ Foam::screenedStokeslet::screenedStokeslet
     // Node spacing 1/(512 xi): the cubic interpolation error of functions
     // varying on the scale 1/xi is then below 1e-11 relative (unit test)
     const label n = min(max(label(std::ceil(512*xi_*cutoff_)), label(256)), label(1 << 17));
-    localA_ = radialTable
+    local_ = radialTablePair
     (
         [this](const scalar r)
         {
@@ -104,11 +102,6 @@ Foam::screenedStokeslet::screenedStokeslet
             radial(alpha_, r, Aa, Ba);
             return c8_*(Ax - Aa);
         },
-        cutoff_,
-        n
-    );
-    localB_ = radialTable
-    (
         [this](const scalar r)
         {
             return c8_*(radialBOverR2(xi_, r) - radialBOverR2(alpha_, r));
@@ -121,7 +114,7 @@ Foam::screenedStokeslet::screenedStokeslet
     // double precision and exp(-6.5^2) 4e-19, so beyond it G_xi is the
     // Stokeslet to the last bit
     const label nReg = label(std::ceil(512*xi_*regularisedRange_));
-    regularisedA_ = radialTable
+    regularised_ = radialTablePair
     (
         [this](const scalar r)
         {
@@ -129,11 +122,6 @@ Foam::screenedStokeslet::screenedStokeslet
             radial(xi_, r, A, B);
             return c8_*A;
         },
-        regularisedRange_,
-        nReg
-    );
-    regularisedB_ = radialTable
-    (
         [this](const scalar r)
         {
             return c8_*radialBOverR2(xi_, r);

@@ -54,10 +54,11 @@ Description
     below 5e-7 of its near value and is neglected.
 
     The local velocity of the sums (localVelocity) and the spreading's
-    weight g_alpha (screeningWithinCutoff) take the two radial
-    functions of G_l (and g_alpha) from cubic tables (radialTable, node spacing
-    1/(512 xi): relative error below 1e-11, unit-tested) instead of two erf
-    and two exp per pair; local() is the direct evaluation.  The free-space
+    weight g_alpha (screeningWithinCutoff) take the two radial functions
+    of G_l (and g_alpha) from cubic tables (radialTablePair, both read
+    together; radialTable; node spacing 1/(512 xi): relative error below
+    1e-11, unit-tested) instead of two erf and two exp per pair; local()
+    is the direct evaluation.  The free-space
     velocity of G_xi (regularisedVelocity, addRegularisedPair) does the
     same within xi r < 6.5 and takes the Stokeslet beyond, where
     erf(xi r) = 1 and the exponential term is below 1e-17 of the other in
@@ -91,6 +92,7 @@ SourceFiles
 #include "vector.H"
 #include "symmTensor.H"
 #include "radialTable.H"
+#include "radialTablePair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -121,15 +123,14 @@ class screenedStokeslet
         scalar c8_;
 
         //- Tables of the radial functions of G_l = A I + B r r on
-        //  [0, cutoff]: A(r) and B(r) (the coefficient of r r, not rhat rhat)
-        radialTable localA_;
-        radialTable localB_;
+        //  [0, cutoff]: A(r) and B(r) (the coefficient of r r, not rhat
+        //  rhat), on the same nodes, read together
+        radialTablePair local_;
 
         //- The same for G_xi on [0, regularisedRange_], the Stokeslet
         //  beyond
         scalar regularisedRange_;
-        radialTable regularisedA_;
-        radialTable regularisedB_;
+        radialTablePair regularised_;
 
         //- g_alpha on [0, cutoff]
         radialTable screeningTable_;
@@ -146,8 +147,7 @@ class screenedStokeslet
                 return false;
             }
             const scalar mr = std::sqrt(r2);
-            A = localA_(mr);
-            B = localB_(mr);
+            local_.evaluate(mr, A, B);
             return true;
         }
 
@@ -164,8 +164,7 @@ class screenedStokeslet
             else
             {
                 const scalar mr = std::sqrt(r2);
-                A = regularisedA_(mr);
-                B = regularisedB_(mr);
+                regularised_.evaluate(mr, A, B);
             }
         }
 

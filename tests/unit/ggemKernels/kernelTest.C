@@ -8,6 +8,7 @@
 #include "catch2/catch.hpp"
 #include "screenedStokeslet.H"
 #include "radialTable.H"
+#include "radialTablePair.H"
 #include "pointBins.H"
 #include "localPairSum.H"
 #include "regularisedPairSum.H"
@@ -57,6 +58,37 @@ TEST_CASE("radialTable: exact for cubics, h^4 for smooth functions", "[kernels]"
     CHECK(e1/e2 > 12);      // 16 for a fourth-order error
     CHECK(t1(0) == Approx(1).margin(1e-14));
     CHECK(t1(2.0) == Approx(g(2.0)).margin(1e-9));
+}
+
+
+TEST_CASE("radialTablePair: two radialTables on the same nodes, read together", "[kernels]")
+{
+    // Against two radialTables of the same functions and nodes (the same
+    // interpolant, to the rounding of its sums) and against the functions
+    // (the h^4 error); at r = 0 and rMax too
+    const auto a = [](const scalar r) { return std::exp(-4*r*r); };
+    const auto b = [](const scalar r) { return (1 - r*r)*std::exp(-r*r); };
+    const radialTable ta(a, 2.0, 100), tb(b, 2.0, 100);
+    const radialTablePair tab(a, b, 2.0, 100);
+    CHECK(tab.size() == 100);
+    CHECK(tab.rMax() == Approx(2.0));
+    double vsTables = 0, vsFunctions = 0;
+    for (int k = 0; k <= 4000; ++k)
+    {
+        const scalar r = 2.0*k/4000.0;
+        scalar A, B;
+        tab.evaluate(r, A, B);
+        vsTables = std::max({vsTables, std::abs(A - ta(r)), std::abs(B - tb(r))});
+        vsFunctions =
+            std::max({vsFunctions, std::abs(A - a(r)), std::abs(B - b(r))});
+    }
+    INFO("against the tables " << vsTables << ", the functions " << vsFunctions);
+    CHECK(vsTables < 1e-15);
+    CHECK(vsFunctions < 1e-6);
+    scalar A0, B0;
+    tab.evaluate(0, A0, B0);
+    CHECK(A0 == Approx(1).margin(1e-14));
+    CHECK(B0 == Approx(1).margin(1e-14));
 }
 
 

@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+  =========                 |
+  \\      /  F ield         | ggemCapsuleFoam: capsules in microchannels by
+   \\    /   O peration     | the General Geometry Ewald-like Method
+    \\  /    A nd           |
+     \\/     M anipulation  | An extension of OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of ggemCapsuleFoam, distributed under GPL-3.0-or-later.
+
+Class
+    Foam::radialTablePair
+
+Group
+    grpGgemKernels
+
+Description
+    Two smooth even functions a(r), b(r) on [0, r_max], tabulated on the
+    same nodes r_i = i h and evaluated together by the cubic Lagrange
+    interpolant of radialTable:
+
+    \f[
+        a(r) \approx \sum_{k=-1}^{2} a(r_{i+k})\, L_k(t),
+        \quad b(r) \approx \sum_{k=-1}^{2} b(r_{i+k})\, L_k(t),
+        \qquad r = (i + t) h,\ 0 \le t < 1.
+    \f]
+
+    The pair's values are stored node by node (a_i, b_i), so that one
+    evaluation reads eight adjacent doubles (one or two cache lines, not
+    two to four) and computes the weights L_k(t) once for both: the two
+    radial functions A, B of a kernel A I + B r r, evaluated for every pair
+    of points of the local sums.  The values are those of two radialTables
+    on the same nodes, to the rounding of the sums.  Plain numerical
+    kernel: no mesh.
+
+SourceFiles
+    radialTablePairI.H
+    radialTablePairTemplates.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef radialTablePair_H
+#define radialTablePair_H
+
+#include "scalarList.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                       Class radialTablePair Declaration
+\*---------------------------------------------------------------------------*/
+
+class radialTablePair
+{
+    // Private Data
+
+        //- Number of intervals over [0, rMax]
+        label n_;
+
+        //- Node spacing and its inverse
+        scalar h_;
+        scalar invH_;
+
+        //- (a, b)(i h) for i = -1 .. n + 2, stored at 2 (i + 1), 2 (i + 1) + 1
+        scalarList ab_;
+
+
+public:
+
+    // Constructors
+
+        //- Null constructor: an empty table (evaluation not allowed)
+        radialTablePair();
+
+        //- Tabulate the even functions a and b (callable as a(r), b(r),
+        //  r >= 0) on [0, rMax] with nIntervals intervals
+        template<class FunctionA, class FunctionB>
+        radialTablePair
+        (
+            const FunctionA& a,
+            const FunctionB& b,
+            const scalar rMax,
+            const label nIntervals
+        );
+
+
+    // Member Functions
+
+        //- Upper end of the tabulated range
+        scalar rMax() const
+        {
+            return n_*h_;
+        }
+
+        //- Number of intervals
+        label size() const
+        {
+            return n_;
+        }
+
+        //- The interpolated a(r) and b(r) at 0 <= r <= rMax
+        inline void evaluate(const scalar r, scalar& a, scalar& b) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#include "radialTablePairI.H"
+
+#ifdef NoRepository
+    #include "radialTablePairTemplates.C"
+#endif
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
