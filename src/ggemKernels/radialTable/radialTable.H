@@ -95,6 +95,18 @@ public:
             return n_;
         }
 
+        //- Node spacing
+        scalar spacing() const
+        {
+            return h_;
+        }
+
+        //- f(i h) for i = -1 .. n + 2 (the node values, stored at i + 1)
+        const scalarList& nodes() const
+        {
+            return f_;
+        }
+
         //- The interpolated value at 0 <= r <= rMax
         inline scalar operator()(const scalar r) const;
 };

@@ -34,15 +34,15 @@ Description
     kernel: no mesh.
 
 SourceFiles
+    radialTablePair.C
     radialTablePairI.H
-    radialTablePairTemplates.C
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef radialTablePair_H
 #define radialTablePair_H
 
-#include "scalarList.H"
+#include "radialTable.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -75,16 +75,9 @@ public:
         //- Null constructor: an empty table (evaluation not allowed)
         radialTablePair();
 
-        //- Tabulate the even functions a and b (callable as a(r), b(r),
-        //  r >= 0) on [0, rMax] with nIntervals intervals
-        template<class FunctionA, class FunctionB>
-        radialTablePair
-        (
-            const FunctionA& a,
-            const FunctionB& b,
-            const scalar rMax,
-            const label nIntervals
-        );
+        //- The pair of two tables on the same nodes (the same range and
+        //  number of intervals)
+        radialTablePair(const radialTable& a, const radialTable& b);
 
 
     // Member Functions
@@ -113,10 +106,6 @@ public:
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 #include "radialTablePairI.H"
-
-#ifdef NoRepository
-    #include "radialTablePairTemplates.C"
-#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

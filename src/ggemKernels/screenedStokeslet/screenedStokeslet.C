@@ -95,19 +95,27 @@ Foam::screenedStokeslet::screenedStokeslet
     const label n = min(max(label(std::ceil(512*xi_*cutoff_)), label(256)), label(1 << 17));
     local_ = radialTablePair
     (
-        [this](const scalar r)
-        {
-            scalar Ax, Bx, Aa, Ba;
-            radial(xi_, r, Ax, Bx);
-            radial(alpha_, r, Aa, Ba);
-            return c8_*(Ax - Aa);
-        },
-        [this](const scalar r)
-        {
-            return c8_*(radialBOverR2(xi_, r) - radialBOverR2(alpha_, r));
-        },
-        cutoff_,
-        n
+        radialTable
+        (
+            [this](const scalar r)
+            {
+                scalar Ax, Bx, Aa, Ba;
+                radial(xi_, r, Ax, Bx);
+                radial(alpha_, r, Aa, Ba);
+                return c8_*(Ax - Aa);
+            },
+            cutoff_,
+            n
+        ),
+        radialTable
+        (
+            [this](const scalar r)
+            {
+                return c8_*(radialBOverR2(xi_, r) - radialBOverR2(alpha_, r));
+            },
+            cutoff_,
+            n
+        )
     );
 
     // G_xi at the same node spacing out to xi r = 6.5: erf(6.5) is 1 in
@@ -116,18 +124,26 @@ Foam::screenedStokeslet::screenedStokeslet
     const label nReg = label(std::ceil(512*xi_*regularisedRange_));
     regularised_ = radialTablePair
     (
-        [this](const scalar r)
-        {
-            scalar A, B;
-            radial(xi_, r, A, B);
-            return c8_*A;
-        },
-        [this](const scalar r)
-        {
-            return c8_*radialBOverR2(xi_, r);
-        },
-        regularisedRange_,
-        nReg
+        radialTable
+        (
+            [this](const scalar r)
+            {
+                scalar A, B;
+                radial(xi_, r, A, B);
+                return c8_*A;
+            },
+            regularisedRange_,
+            nReg
+        ),
+        radialTable
+        (
+            [this](const scalar r)
+            {
+                return c8_*radialBOverR2(xi_, r);
+            },
+            regularisedRange_,
+            nReg
+        )
     );
 
     screeningTable_ = radialTable

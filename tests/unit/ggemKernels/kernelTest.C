@@ -63,13 +63,13 @@ TEST_CASE("radialTable: exact for cubics, h^4 for smooth functions", "[kernels]"
 
 TEST_CASE("radialTablePair: two radialTables on the same nodes, read together", "[kernels]")
 {
-    // Against two radialTables of the same functions and nodes (the same
-    // interpolant, to the rounding of its sums) and against the functions
-    // (the h^4 error); at r = 0 and rMax too
+    // Against the two radialTables it is made of (the same interpolant, to
+    // the rounding of its sums) and against the functions (the h^4 error);
+    // at r = 0 too; tables on different nodes are refused
     const auto a = [](const scalar r) { return std::exp(-4*r*r); };
     const auto b = [](const scalar r) { return (1 - r*r)*std::exp(-r*r); };
     const radialTable ta(a, 2.0, 100), tb(b, 2.0, 100);
-    const radialTablePair tab(a, b, 2.0, 100);
+    const radialTablePair tab(ta, tb);
     CHECK(tab.size() == 100);
     CHECK(tab.rMax() == Approx(2.0));
     double vsTables = 0, vsFunctions = 0;
@@ -89,6 +89,8 @@ TEST_CASE("radialTablePair: two radialTables on the same nodes, read together", 
     tab.evaluate(0, A0, B0);
     CHECK(A0 == Approx(1).margin(1e-14));
     CHECK(B0 == Approx(1).margin(1e-14));
+    const radialTable other(b, 2.0, 120);
+    CHECK_THROWS(radialTablePair(ta, other));
 }
 
 
