@@ -11,6 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "ggemCoupling.H"
+#include "screenedForcing.H"
 #include "calculatedFvPatchFields.H"
 #include "localPairSum.H"
 
@@ -169,22 +170,14 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
     nRealSources_ = pts.size();
     sourceBounds_ = boundBox(sources_, false);
 
-    // rho_g = sum_i f_i g(x - x_i) at the cell centres within the cut-off
+    // rho_g = sum_i f_i g(x - x_i) at the cell centres (each cell a sum
+    // over the sources in the bins around it: screenedForcing)
     vectorField& rho = rhoGlobal_.primitiveFieldRef();
-    rho = Zero;
-    const screenedStokeslet& G = kernel_;
-    forAll(sources_, i)
+    const screenedForcing forcing(kernel_, *sourceBins_, sourceForces_);
+    const volVectorField& C = rhoGlobal_.mesh().C();
+    forAll(rho, celli)
     {
-        const vector& f = sourceForces_[i];
-        cellBins_->forNeighbours
-        (
-            sources_[i],
-            G.cutoff(),
-            [&](const label celli, const vector&, const scalar r2)
-            {
-                rho[celli] += G.screeningWithinCutoff(r2)*f;
-            }
-        );
+        rho[celli] = forcing(C[celli]);
     }
     rhoGlobal_.correctBoundaryConditions();
 

@@ -20,6 +20,7 @@ Foam::pointBins::pointBins(const UList<point>& points, const scalar binSize)
     index_(points.size()),
     origin_(Zero),
     h_(binSize),
+    invH_(1/binSize),
     nx_(1),
     ny_(1),
     nz_(1),

@@ -60,8 +60,9 @@ class pointBins
         //- Lower corner of the bin grid
         point origin_;
 
-        //- Bin size
+        //- Bin size and its inverse
         scalar h_;
+        scalar invH_;
 
         //- Bins per direction
         label nx_, ny_, nz_;
@@ -94,6 +95,24 @@ public:
 
         //- Bounding box of the points
         boundBox bounds() const;
+
+        //- The points in bin order, and the original index of each
+        const pointField& sortedPoints() const
+        {
+            return points_;
+        }
+
+        const labelList& sortedIndex() const
+        {
+            return index_;
+        }
+
+        //- Call op(first, last) for each run [first, last) of sorted points
+        //  (a row of bins) holding every point within radius of x, and
+        //  others: the candidates, for loops that test the distance
+        //  themselves (vectorised)
+        template<class Op>
+        void forNeighbourRuns(const point& x, const scalar radius, Op op) const;
 
         //- Call op(i, r, r2) for every point i with |x - p_i| < radius
         //  (radius no larger than the bin size), r = x - p_i

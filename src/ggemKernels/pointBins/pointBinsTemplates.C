@@ -19,15 +19,22 @@ inline Foam::label Foam::pointBins::coord
     const label n
 ) const
 {
-    const label c = label(std::floor((x - o)/h_));
-    return c < 0 ? 0 : (c >= n ? n - 1 : c);
+    // Clipped before the conversion (which truncates: floor for s >= 0);
+    // no division and no floor call (a library call without SSE4.1): the
+    // clipped rows of forNeighbourRuns take two of these per row
+    const scalar s = (x - o)*invH_;
+    if (!(s > 0))
+    {
+        return 0;
+    }
+    return s >= n ? n - 1 : label(s);
 }
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class Op>
-void Foam::pointBins::forNeighbours
+void Foam::pointBins::forNeighbourRuns
 (
     const point& x,
     const scalar radius,
@@ -38,16 +45,6 @@ void Foam::pointBins::forNeighbours
     {
         return;
     }
-
-    const scalar r2max = radius*radius;
-
-    // Bins overlapping the box [x - radius, x + radius]
-    const label i0 = coord(x.x() - radius, origin_.x(), nx_);
-    const label i1 = coord(x.x() + radius, origin_.x(), nx_);
-    const label j0 = coord(x.y() - radius, origin_.y(), ny_);
-    const label j1 = coord(x.y() + radius, origin_.y(), ny_);
-    const label k0 = coord(x.z() - radius, origin_.z(), nz_);
-    const label k1 = coord(x.z() + radius, origin_.z(), nz_);
 
     // Skip queries whose box misses the grid entirely
     if
@@ -60,13 +57,65 @@ void Foam::pointBins::forNeighbours
         return;
     }
 
+    // The rows of bins (j, k) that the sphere reaches, each clipped to the
+    // sphere's chord at the row's nearest point in y and z: the bins of the
+    // box [x - radius, x + radius] hold 27% points within the radius for
+    // bins of half of it, the clipped rows about 45%
+    const scalar r2max = radius*radius;
+    const label j0 = coord(x.y() - radius, origin_.y(), ny_);
+    const label j1 = coord(x.y() + radius, origin_.y(), ny_);
+    const label k0 = coord(x.z() - radius, origin_.z(), nz_);
+    const label k1 = coord(x.z() + radius, origin_.z(), nz_);
+
+    // (a margin of 1e-9 bins so that a point that the division put in the
+    // neighbouring bin is not missed: the exact test is the caller's)
+    const scalar margin = 1e-9*h_;
     for (label k = k0; k <= k1; ++k)
     {
+        // Distance from x to the slab of bins k in z (0 inside it)
+        const scalar zLow = origin_.z() + k*h_;
+        const scalar dz =
+            max(max(zLow - x.z(), x.z() - (zLow + h_)) - margin, scalar(0));
         for (label j = j0; j <= j1; ++j)
         {
+            const scalar yLow = origin_.y() + j*h_;
+            const scalar dy =
+                max(max(yLow - x.y(), x.y() - (yLow + h_)) - margin, scalar(0));
+            const scalar c2 = r2max - dy*dy - dz*dz;
+            if (c2 < 0)
+            {
+                continue;
+            }
+            const scalar chord = std::sqrt(c2) + margin;
+            const label i0 = coord(x.x() - chord, origin_.x(), nx_);
+            const label i1 = coord(x.x() + chord, origin_.x(), nx_);
             const label row = (k*ny_ + j)*nx_;
             const label first = start_[row + i0];
             const label last = start_[row + i1 + 1];
+            if (first < last)
+            {
+                op(first, last);
+            }
+        }
+    }
+}
+
+
+template<class Op>
+void Foam::pointBins::forNeighbours
+(
+    const point& x,
+    const scalar radius,
+    Op op
+) const
+{
+    const scalar r2max = radius*radius;
+    forNeighbourRuns
+    (
+        x,
+        radius,
+        [&](const label first, const label last)
+        {
             for (label s = first; s < last; ++s)
             {
                 const vector r = x - points_[s];
@@ -77,7 +126,7 @@ void Foam::pointBins::forNeighbours
                 }
             }
         }
-    }
+    );
 }
 
 

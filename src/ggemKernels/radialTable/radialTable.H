@@ -109,6 +109,17 @@ public:
 
         //- The interpolated value at 0 <= r <= rMax
         inline scalar operator()(const scalar r) const;
+
+        //- The same from the node values f (nodes() of a table of n
+        //  intervals, 1/h its inverse spacing): for loops that hold the
+        //  table's data themselves, so that they vectorise (a gather)
+        static inline scalar interpolate
+        (
+            const scalar* f,
+            const label n,
+            const scalar invH,
+            const scalar r
+        );
 };
 
 

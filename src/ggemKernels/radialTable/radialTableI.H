@@ -12,23 +12,36 @@ License
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-inline Foam::scalar Foam::radialTable::operator()(const scalar r) const
+inline Foam::scalar Foam::radialTable::interpolate
+(
+    const scalar* f,
+    const label n,
+    const scalar invH,
+    const scalar r
+)
 {
-    const scalar s = r*invH_;
+    const scalar s = r*invH;
     label i = label(s);
-    if (i > n_ - 1)
+    if (i > n - 1)
     {
-        i = n_ - 1;
+        i = n - 1;
     }
     const scalar t = s - i;
-    const scalar* y = f_.cdata() + i;   // y[0..3]: nodes i - 1 .. i + 2
 
+    // f[i .. i + 3]: nodes i - 1 .. i + 2 (indexed from f, not through a
+    // pointer to f[i]: GCC vectorises the loads as gathers only so)
     const scalar tp = t + 1, tm = t - 1, tm2 = t - 2;
     return
         (
-            (y[3]*tp*t*tm - y[0]*t*tm*tm2)*(1.0/6.0)
-          + (y[1]*tp*tm*tm2 - y[2]*tp*t*tm2)*0.5
+            (f[i + 3]*tp*t*tm - f[i]*t*tm*tm2)*(1.0/6.0)
+          + (f[i + 1]*tp*tm*tm2 - f[i + 2]*tp*t*tm2)*0.5
         );
+}
+
+
+inline Foam::scalar Foam::radialTable::operator()(const scalar r) const
+{
+    return interpolate(f_.cdata(), n_, invH_, r);
 }
 
 

@@ -249,6 +249,12 @@ public:
             return screeningTable_(std::sqrt(r2));
         }
 
+        //- The table of g_alpha on [0, cutoff]
+        const radialTable& screeningTable() const
+        {
+            return screeningTable_;
+        }
+
         //- Regularised local kernel G_xi - G_alpha at r
         symmTensor local(const vector& r) const;
 

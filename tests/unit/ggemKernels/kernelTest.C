@@ -12,6 +12,7 @@
 #include "pointBins.H"
 #include "localPairSum.H"
 #include "regularisedPairSum.H"
+#include "screenedForcing.H"
 #include "mathematicalConstants.H"
 
 #include <random>
@@ -340,6 +341,54 @@ TEST_CASE("screenedStokeslet: tabulated screening function against the closed fo
         CHECK(err < 1e-11);
         CHECK(g0 == Approx(2.5*alpha*alpha*alpha/std::pow(pi, 1.5)).epsilon(1e-14));
     }
+}
+
+
+TEST_CASE("screenedForcing: the gathered forcing equals the scatter of every source", "[kernels]")
+{
+    // rho_g at targets (inside the sources' cloud, near its edge, at the
+    // cut-off's distance and beyond it) against the direct sum of
+    // f_i g_alpha(|x - x_i|) over every source within the cut-off (the
+    // closed form of g): the same to the table's error (1e-11 of g(0));
+    // a target beyond the reach of every source gets exactly zero
+    std::mt19937 gen(11);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const screenedStokeslet G(1.0, 1.0, 3.0);
+    const label nSources = 3000;
+    pointField x(nSources);
+    vectorField f(nSources);
+    forAll(x, i)
+    {
+        x[i] = point(4*u(gen), 4*u(gen), 2*u(gen));
+        f[i] = vector(u(gen), u(gen), u(gen));
+    }
+    const pointBins bins(x, 0.5*G.cutoff());
+    const screenedForcing forcing(G, bins, f);
+    double worst = 0, scale = 0;
+    label nonZero = 0;
+    for (int k = 0; k < 300; ++k)
+    {
+        const point y(9*u(gen), 9*u(gen), 7*u(gen));
+        vector direct(Zero);
+        forAll(x, i)
+        {
+            const scalar r2 = magSqr(y - x[i]);
+            if (r2 < sqr(G.cutoff()))
+            {
+                direct += G.screening(r2)*f[i];
+            }
+        }
+        const vector gathered(forcing(y));
+        worst = std::max(worst, double(mag(gathered - direct)));
+        scale = std::max(scale, double(mag(direct)));
+        nonZero += (magSqr(direct) > 0);
+    }
+    INFO("max |gathered - direct| " << worst << " of " << scale << ", "
+         << nonZero << " of 300 targets within reach");
+    CHECK(nonZero > 100);
+    CHECK(nonZero < 300);
+    CHECK(worst < 1e-10*scale);
+    CHECK(mag(forcing(point(20, 0, 0))) == 0);
 }
 
 
