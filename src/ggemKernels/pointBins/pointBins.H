@@ -18,9 +18,11 @@ Description
     A cell list: the points sorted into a uniform grid of cubic bins, so
     that the neighbours of a position within a radius are found in the bins
     overlapping the box of that radius.  Building costs O(n) (counting
-    sort); a query costs the points of those bins: (2 + 1/m)^3 times the
-    sphere's volume in points for bins of 1/m of the radius (27/4.19 = 6.4
-    times for m = 1, 3.7 for m = 2, the size capsuleCloud uses).
+    sort); a query costs the points of the rows of bins the sphere reaches,
+    each row clipped to the sphere's chord at its nearest y and z: for bins
+    of half the radius (the size capsuleCloud uses) 2.5 times the sphere's
+    volume in points, against 3.7 for the whole box of bins (the mean over
+    query positions).
 
     Plain numerical kernel: OpenFOAM vector types only, no mesh.
 

@@ -58,9 +58,10 @@ void Foam::pointBins::forNeighbourRuns
     }
 
     // The rows of bins (j, k) that the sphere reaches, each clipped to the
-    // sphere's chord at the row's nearest point in y and z: the bins of the
-    // box [x - radius, x + radius] hold 27% points within the radius for
-    // bins of half of it, the clipped rows about 45%
+    // sphere's chord at the row's nearest point in y and z: for bins of half
+    // the radius the box [x - radius, x + radius] holds 3.7 times the
+    // sphere's volume (27% of its points within the radius), the clipped
+    // rows 2.5 times (40%; the mean over positions within a bin)
     const scalar r2max = radius*radius;
     const label j0 = coord(x.y() - radius, origin_.y(), ny_);
     const label j1 = coord(x.y() + radius, origin_.y(), ny_);
