@@ -99,20 +99,8 @@ Foam::doubleLayerPotential::doubleLayerPotential
     x_(x),
     nw_(nw),
     q_(q),
-    byComponent_(9*std::size_t(x.size()))
-{
-    const label n = x.size();
-    double* c = byComponent_.data();
-    for (label j = 0; j < n; ++j)
-    {
-        for (direction d = 0; d < 3; ++d)
-        {
-            c[d*n + j] = x[j][d];
-            c[(3 + d)*n + j] = nw[j][d];
-            c[(6 + d)*n + j] = q[j][d];
-        }
-    }
-}
+    byComponent_()
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -175,6 +163,20 @@ Foam::vector Foam::doubleLayerPotential::offSurface
     if (n == 0)
     {
         return Zero;
+    }
+    if (byComponent_.empty())
+    {
+        byComponent_.resize(9*std::size_t(n));
+        double* c = byComponent_.data();
+        for (label j = 0; j < n; ++j)
+        {
+            for (direction d = 0; d < 3; ++d)
+            {
+                c[d*n + j] = x_[j][d];
+                c[(3 + d)*n + j] = nw_[j][d];
+                c[(6 + d)*n + j] = q_[j][d];
+            }
+        }
     }
     const point y0(x0 - shift);
     double v[3], M[6];

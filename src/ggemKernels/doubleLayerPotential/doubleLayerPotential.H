@@ -84,8 +84,10 @@ class doubleLayerPotential
         const UList<vector>& q_;
 
         //- The same by component, for the vectorised loop of offSurface:
-        //  x, y, z of the points, then of n w, then of q (9 n values)
-        std::vector<double> byComponent_;
+        //  x, y, z of the points, then of n w, then of q (9 n values);
+        //  built at the first offSurface (a layer may serve only
+        //  onSurface, or nothing: the own membrane's kept operator)
+        mutable std::vector<double> byComponent_;
 
 
 public:

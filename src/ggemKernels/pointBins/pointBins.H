@@ -117,7 +117,7 @@ public:
         void forNeighbourRuns(const point& x, const scalar radius, Op op) const;
 
         //- Call op(i, r, r2) for every point i with |x - p_i| < radius
-        //  (radius no larger than the bin size), r = x - p_i
+        //  (any radius: the rows of bins it reaches), r = x - p_i
         template<class Op>
         void forNeighbours(const point& x, const scalar radius, Op op) const;
 };

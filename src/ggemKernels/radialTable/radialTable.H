@@ -120,6 +120,26 @@ public:
             const scalar invH,
             const scalar r
         );
+
+        //- The interval i of r (of n, 1/h the inverse spacing; the last
+        //  beyond them) and the fraction t of r within it
+        static inline label interval
+        (
+            const scalar r,
+            const label n,
+            const scalar invH,
+            scalar& t
+        );
+
+        //- The cubic through y0 .. y3 at the nodes -1, 0, 1, 2, at t
+        static inline scalar cubic
+        (
+            const scalar t,
+            const scalar y0,
+            const scalar y1,
+            const scalar y2,
+            const scalar y3
+        );
 };
 
 

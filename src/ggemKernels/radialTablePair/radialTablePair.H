@@ -27,11 +27,11 @@ Description
 
     The pair's values are stored node by node (a_i, b_i), so that one
     evaluation reads eight adjacent doubles (one or two cache lines, not
-    two to four) and computes the weights L_k(t) once for both: the two
-    radial functions A, B of a kernel A I + B r r, evaluated for every pair
-    of points of the local sums.  The values are those of two radialTables
-    on the same nodes, to the rounding of the sums.  Plain numerical
-    kernel: no mesh.
+    two to four) and locates r once for both: the two radial functions A,
+    B of a kernel A I + B r r, evaluated for every pair of points of the
+    local sums.  The interval and the cubic are radialTable's (interval,
+    cubic), so the values are those of the two radialTables it is built
+    from.  Plain numerical kernel: no mesh.
 
 SourceFiles
     radialTablePair.C
