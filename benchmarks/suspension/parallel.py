@@ -9,7 +9,8 @@ The box of suspension.py (walls at y = -+4, 2 cells per a, alpha 1, N 12,
 xi 3, Ca 0.1, softRepulsion), 6 fixed time steps: serial, 2 ranks with
 distributeCapsules yes (the default) and 2 ranks with distributeCapsules no
 (every rank works on every capsule, as before).  Prints the mean ms of
-steps 3-6 of each part (rank 0's clock), the step, the speed-up against
+steps 3-6 of each part (rank 0's clock, and, in a row of its own, each
+part on its slowest rank), the step, the speed-up against
 serial, and the largest difference of the capsules' centroids from the
 serial run at the end (round-off: the sums run in another order).
 Writes benchmarks/run/suspension/parallel.csv.
@@ -23,7 +24,7 @@ import numpy as np
 from ggemtools import bench, capsules
 from ggemtools.readers import read_series
 
-PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solve", "checks")
+PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solve", "checks", "move")
 
 
 def centroids(case):
@@ -58,10 +59,21 @@ def main(L):
         row = {"run": name, "ranks": np_ranks, "capsules": len(c)}
         for p in PARTS:
             row[p.replace(" ", "")] = prof.get(p, float("nan"))
-        row["stepMs"] = sum(row[p.replace(" ", "")] for p in PARTS)
+        # rank 0's wall clock of the step (the wall correction is inside
+        # the global solve, so the parts do not add up to it)
+        row["stepMs"] = prof["step"]
         row["solverSeconds"] = rec["seconds"]
         row["maxCentroidDifference"] = diff
         rows.append(row)
+        if np_ranks > 1:
+            # Each part on its slowest rank: the imbalance the master's
+            # clock shows as waits in the next exchange
+            slow = bench.profile(case, skip=2, slowest=True)
+            srow = dict(row, run=name + ", slowest rank per part")
+            for p in PARTS:
+                srow[p.replace(" ", "")] = slow.get(p, float("nan"))
+            srow["stepMs"] = slow["step"]
+            rows.append(srow)
     for r in rows:
         r["speedUp"] = rows[0]["stepMs"] / r["stepMs"]
     print("Suspension box L = %d on 2 ranks (ms per step, mean of steps 3-6, rank 0):" % L)

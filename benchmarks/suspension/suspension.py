@@ -20,7 +20,7 @@ import numpy as np
 
 from ggemtools import bench, capsules
 
-PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solve", "checks")
+PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solve", "checks", "move")
 
 
 def main(lengths):
@@ -46,7 +46,9 @@ def main(lengths):
                "steps": prof["steps"]}
         for p in PARTS:
             row[p.replace(" ", "")] = prof.get(p, float("nan"))
-        row["totalMs"] = sum(row[p.replace(" ", "")] for p in PARTS)
+        # the solver's wall clock of the step (the wall correction is
+        # inside the global solve, so the parts do not add up to it)
+        row["totalMs"] = prof["step"]
         row["msPerCapsule"] = row["totalMs"] / n
         row["memoryMB"] = mem / 1024.0
         rows.append(row)

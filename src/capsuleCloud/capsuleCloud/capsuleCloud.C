@@ -87,6 +87,7 @@ Foam::capsuleCloud::capsuleCloud
     settings_(*dict_, eta_),
     timings_(),
     reported_(),
+    stepClock_(true),
     capsules_(settings_.newCapsules()),
     timeScheme_(membraneTimeScheme::New(*dict_)),
     coupling_(U, eta_, settings_, timings_),
@@ -271,6 +272,7 @@ void Foam::capsuleCloud::addGlobalVelocity()
 
 void Foam::capsuleCloud::move()
 {
+    clockValue clock(true);
     const Time& runTime = mesh_.time();
     const periodicLattice* lattice =
         freeSpace() ? nullptr : &coupling_.lattice();
@@ -288,6 +290,7 @@ void Foam::capsuleCloud::move()
     }
 
     ++stepIndex_;
+    timings_.move += clock.elapsed();
 }
 
 
@@ -372,16 +375,50 @@ void Foam::capsuleCloud::reportTimings(const scalar globalSolveTime)
 {
     const stepTimings& t = timings_;
     const stepTimings& last = reported_;
-    Info<< "Capsules: ms per part: membrane "
-        << 1e3*(t.membrane - last.membrane)
-        << ", local " << 1e3*(t.local - last.local)
-        << ", spreading " << 1e3*(t.spreading - last.spreading)
-        << ", wall " << 1e3*(t.wall - last.wall)
-        << ", interpolation " << 1e3*(t.interpolation - last.interpolation)
-        << ", global solve " << 1e3*globalSolveTime
-        << ", output " << 1e3*(t.output - last.output)
-        << ", checks " << 1e3*(t.checks - last.checks)
-        << ", contrast " << 1e3*(t.contrast - last.contrast) << endl;
+    scalarList ms(11);
+    ms[0] = t.membrane - last.membrane;
+    ms[1] = t.local - last.local;
+    ms[2] = t.spreading - last.spreading;
+    ms[3] = t.wall - last.wall;
+    ms[4] = t.interpolation - last.interpolation;
+    ms[5] = globalSolveTime;
+    ms[6] = t.output - last.output;
+    ms[7] = t.checks - last.checks;
+    ms[8] = t.contrast - last.contrast;
+    ms[9] = t.move - last.move;
+    ms[10] = stepClock_.elapsed();
+    stepClock_.update();
+    for (scalar& v : ms)
+    {
+        v *= 1e3;
+    }
+
+    static const char* names[11] =
+    {
+        "membrane", "local", "spreading", "wall", "interpolation",
+        "global solve", "output", "checks", "contrast", "move", "step"
+    };
+    const auto print = [&](const scalarList& v)
+    {
+        forAll(v, i)
+        {
+            Info<< (i ? ", " : "") << names[i] << ' ' << v[i];
+        }
+        Info<< endl;
+    };
+
+    Info<< "Capsules: ms per part: ";
+    print(ms);
+
+    // In parallel the parts above are the master's, waits at the exchanges
+    // included; each part's time on the slowest rank shows the imbalance
+    if (Pstream::parRun())
+    {
+        scalarList slowest(ms);
+        Pstream::listCombineGather(slowest, maxEqOp<scalar>());
+        Info<< "Capsules: ms per part on the slowest rank: ";
+        print(slowest);
+    }
     reported_ = timings_;
 }
 

@@ -157,6 +157,11 @@ class capsuleCloud
         mutable stepTimings timings_;
         stepTimings reported_;
 
+        //- Wall-clock time since the last report: the whole step, the
+        //  parts not timed above (the function objects, the output)
+        //  included
+        clockValue stepClock_;
+
         //- The capsules
         PtrList<capsule> capsules_;
 
@@ -447,7 +452,9 @@ public:
             //  capsuleForce fvOption attached), after fvOptions are built
             void checkForcing() const;
 
-            //- Print the time spent in each part since the last report
+            //- Print the time spent in each part since the last report,
+            //  the move and the wall clock of the whole step; in parallel
+            //  also each part on its slowest rank (a collective call)
             void reportTimings(const scalar globalSolveTime);
 
 

@@ -45,6 +45,7 @@ struct stepTimings
     scalar output = 0;          //!< state, U + u_l
     scalar checks = 0;          //!< the stability checks of each step
     scalar contrast = 0;        //!< the viscosity contrast's equation
+    scalar move = 0;            //!< the membranes moved by u (step 3)
 
     //- Seconds since a clock value, and restart it
     static scalar lap(clockValue& c)

@@ -20,7 +20,7 @@ import numpy as np
 from ggemtools import capsules, project_dir
 
 PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solve", "output",
-         "checks", "contrast")
+         "checks", "contrast", "move")
 
 
 def project():
@@ -135,14 +135,17 @@ def resident_kB(pid):
     return total
 
 
-def profile(case, application="ggemCapsuleFoam", skip=2):
+def profile(case, application="ggemCapsuleFoam", skip=2, slowest=False):
     """Mean ms per step of each part and of the SIMPLEC iterations.
 
-    The first 'skip' steps (the solve from rest) are left out.
+    The first 'skip' steps (the solve from rest) are left out.  slowest:
+    each part's time on the slowest rank (parallel logs), not the master's.
     """
     log = open(os.path.join(case, "log." + application)).read()
     rows = []
-    for m in re.finditer(r"Capsules: ms per part: (.*)", log):
+    line = (r"Capsules: ms per part on the slowest rank: (.*)" if slowest
+            else r"Capsules: ms per part: (.*)")
+    for m in re.finditer(line, log):
         parts = dict((k.strip(), float(v)) for k, v in
                      re.findall(r"([a-z ]+?) ([0-9.eE+-]+)(?:,|$)", m.group(1)))
         rows.append(parts)
@@ -157,6 +160,10 @@ def profile(case, application="ggemCapsuleFoam", skip=2):
     # (the wall correction is computed inside the global solve, which
     # evaluates the boundary condition: its time is in both)
     out["total"] = sum(out[p] for p in PARTS if p != "wall")
+    # the solver's wall clock of the whole step (logs from before it was
+    # printed: the sum of the parts)
+    steps = [r["step"] for r in rows if "step" in r]
+    out["step"] = float(np.mean(steps)) if steps else out["total"]
     return out
 
 
