@@ -152,6 +152,9 @@ class ggemCoupling
         //  the same points
         mutable labelList cellHints_;
 
+        //- The (wrapped) points of that search
+        mutable pointField cellHintPoints_;
+
         //- Wall corrections u_l at the face centres, per patch (lazy)
         mutable PtrList<vectorField> wallCorrection_;
         mutable PtrList<pointBins> faceBins_;

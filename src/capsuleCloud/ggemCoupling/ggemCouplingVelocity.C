@@ -281,15 +281,30 @@ Foam::labelList Foam::ggemCoupling::locate(const UList<point>& xw) const
 {
     const bool hinted = (cellHints_.size() == xw.size());
     const labelListList& cellCells = mesh_.cellCells();
-    const boundBox here(mesh_.bounds().min() - vector::uniform(SMALL),
-                        mesh_.bounds().max() + vector::uniform(SMALL));
+    // This processor's own box: polyMesh::bounds() is reduced over the
+    // processors, the whole domain in parallel, with which every point of
+    // another processor's cells failed its hint and went to the octree
+    boundBox here(mesh_.points(), false);
+    here.inflate(SMALL);
+
+    // The tet decomposition that findCell and pointInCell use is built by
+    // a parallel exchange at its first use: every processor builds it
+    // here, whether or not it has points to search
+    (void)mesh_.tetBasePtIs();
 
     labelList cells(xw.size(), -1);
     forAll(xw, p)
     {
-        // Only the points in this processor's bounds are searched for
+        // Only the points in this processor's box are searched for
         if (!here.contains(xw[p]))
         {
+            continue;
+        }
+        // A point where it was at the last search (the checks and the
+        // interpolation of one step search the same points) is where it was
+        if (hinted && xw[p] == cellHintPoints_[p])
+        {
+            cells[p] = cellHints_[p];
             continue;
         }
         label c = -1;
@@ -315,6 +330,7 @@ Foam::labelList Foam::ggemCoupling::locate(const UList<point>& xw) const
         cells[p] = (c >= 0 ? c : mesh_.findCell(xw[p]));
     }
     cellHints_ = cells;
+    cellHintPoints_ = xw;
     return cells;
 }
 
