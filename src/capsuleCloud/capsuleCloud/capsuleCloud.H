@@ -227,6 +227,10 @@ class capsuleCloud
         //- The faces of the wall patches (contact with the walls)
         void collectWallFaces();
 
+        //- Each capsule's membrane forces (computeForces on its owner) to
+        //  every rank
+        void shareMembraneForces();
+
         //- Add the imposed and the contact forces to the membranes
         void addExternalForces();
 

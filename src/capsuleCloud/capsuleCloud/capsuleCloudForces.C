@@ -213,15 +213,95 @@ void Foam::capsuleCloud::addExternalForces()
 }
 
 
+void Foam::capsuleCloud::shareMembraneForces()
+{
+    // Each capsule's point forces, force density and diagnostics from its
+    // owner, summed over the ranks into one list (zeros elsewhere: the
+    // owner's values exactly)
+    static constexpr label nDiag = 5;
+    labelList offset(capsules_.size() + 1, 0);
+    forAll(capsules_, ci)
+    {
+        offset[ci + 1] =
+            offset[ci] + 6*capsules_[ci].membrane().nPoints() + nDiag;
+    }
+    scalarList buf(offset.last(), Zero);
+    forAll(capsules_, ci)
+    {
+        if (!coupling_.owns(ci))
+        {
+            continue;
+        }
+        const capsuleMembrane& m = capsules_[ci].membrane();
+        const label np = m.nPoints();
+        scalar* b = buf.begin() + offset[ci];
+        for (label p = 0; p < np; ++p)
+        {
+            for (direction k = 0; k < 3; ++k)
+            {
+                b[3*p + k] = m.pointForces()[p][k];
+                b[3*(np + p) + k] = m.forceDensity()[p][k];
+            }
+        }
+        const capsuleMembrane::diagnostics& d = m.diag();
+        b += 6*np;
+        b[0] = d.maxTension;
+        b[1] = d.minTension;
+        b[2] = d.maxDilation;
+        b[3] = d.minDilation;
+        b[4] = d.maxForceDensity;
+    }
+    Pstream::listCombineGather(buf, plusEqOp<scalar>());
+    Pstream::listCombineScatter(buf);
+
+    forAll(capsules_, ci)
+    {
+        if (coupling_.owns(ci))
+        {
+            continue;
+        }
+        capsuleMembrane& m = capsules_[ci].membrane();
+        const label np = m.nPoints();
+        const scalar* b = buf.cbegin() + offset[ci];
+        vectorField F(np), f(np);
+        for (label p = 0; p < np; ++p)
+        {
+            for (direction k = 0; k < 3; ++k)
+            {
+                F[p][k] = b[3*p + k];
+                f[p][k] = b[3*(np + p) + k];
+            }
+        }
+        b += 6*np;
+        capsuleMembrane::diagnostics d;
+        d.maxTension = b[0];
+        d.minTension = b[1];
+        d.maxDilation = b[2];
+        d.minDilation = b[3];
+        d.maxForceDensity = b[4];
+        m.setForces(F, f, d);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::capsuleCloud::computeForces()
 {
     clockValue clock(true);
-    for (capsule& c : capsules_)
+    forAll(capsules_, ci)
     {
-        c.membrane().computeForces();
-
+        if (coupling_.owns(ci))
+        {
+            capsules_[ci].membrane().computeForces();
+        }
+    }
+    if (coupling_.distributed())
+    {
+        shareMembraneForces();
+    }
+    for (const capsule& c : capsules_)
+    {
         const capsuleMembrane::diagnostics& d = c.membrane().diag();
         if (!std::isfinite(d.maxForceDensity) || !std::isfinite(d.maxTension))
         {

@@ -81,8 +81,8 @@ Foam::ggemCoupling::ggemCoupling
     {
         Info<< "Capsules: each capsule's own work on one of "
             << Pstream::nProcs() << " ranks (capsule i on rank i mod "
-            << Pstream::nProcs() << "), the membrane velocities summed"
-            << nl;
+            << Pstream::nProcs() << "), its membrane forces shared, the"
+            << " membrane velocities summed" << nl;
     }
 }
 

@@ -190,9 +190,6 @@ class ggemCoupling
             UList<vector>& u
         ) const;
 
-        //- Whether this rank does capsule ci's own work
-        bool owns(const label ci) const;
-
         //- The smoothed tangential density J^(-1/2) P S[P J^(1/2) f] of
         //  capsule ci (cached until the next update)
         const vectorField& smoothedDensity(const label ci) const;
@@ -246,6 +243,16 @@ public:
             {
                 return freeSpace_;
             }
+
+            //- Whether the capsules' work is divided over the ranks
+            //  (parallel, distributeCapsules)
+            bool distributed() const
+            {
+                return distributed_;
+            }
+
+            //- Whether this rank does capsule ci's own work
+            bool owns(const label ci) const;
 
             //- The global forcing rho_g at the cell centres
             const volVectorField& globalForcing() const

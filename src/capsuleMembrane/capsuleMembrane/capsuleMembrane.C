@@ -156,7 +156,10 @@ Foam::capsuleMembrane::capsuleMembrane
     pointForces_(),
     forceDensity_(),
     diag_(),
-    fields_()
+    fields_(),
+    fieldsElastic_(true),
+    fieldsBending_(true),
+    fieldsStale_(false)
 {
     checkDegrees();
     if (EB_ < 0)
@@ -196,7 +199,10 @@ Foam::capsuleMembrane::capsuleMembrane
     pointForces_(),
     forceDensity_(),
     diag_(),
-    fields_()
+    fields_(),
+    fieldsElastic_(true),
+    fieldsBending_(true),
+    fieldsStale_(false)
 {
     if (N_ < minN || N_ > maxN)
     {
@@ -283,7 +289,10 @@ Foam::capsuleMembrane::capsuleMembrane(const capsuleMembrane& cm)
     pointForces_(cm.pointForces_),
     forceDensity_(cm.forceDensity_),
     diag_(cm.diag_),
-    fields_(cm.fields_)
+    fields_(cm.fields_),
+    fieldsElastic_(cm.fieldsElastic_),
+    fieldsBending_(cm.fieldsBending_),
+    fieldsStale_(cm.fieldsStale_)
 {}
 
 

@@ -158,7 +158,13 @@ private:
         vectorField pointForces_;
         vectorField forceDensity_;
         diagnostics diag_;
-        surfaceFields fields_;
+
+        //- The fine grid's fields of the last force evaluation, and the
+        //  parts it included; stale after setForces until asked for
+        mutable surfaceFields fields_;
+        bool fieldsElastic_;
+        bool fieldsBending_;
+        mutable bool fieldsStale_;
 
         //- Geometry of the current coefficients on the coarse and the fine
         //  grid (no curvature), built at the first use after a change
@@ -167,6 +173,17 @@ private:
 
 
     // Private Member Functions
+
+        //- The forces on the fluid of the current shape (computeForces)
+        void evaluateForces
+        (
+            const bool elastic,
+            const bool bending,
+            vectorField& pointForces,
+            vectorField& forceDensity,
+            diagnostics& diag,
+            surfaceFields& fields
+        ) const;
 
         //- Shared transform of degree < L
         static std::shared_ptr<const sphericalHarmonicTransform>
@@ -324,10 +341,21 @@ public:
             }
 
             //- Point data of the last force evaluation on the fine grid
-            const surfaceFields& fineFields() const
-            {
-                return fields_;
-            }
+            //  (after setForces evaluated here at the first call)
+            const surfaceFields& fineFields() const;
+
+            //- Take the results of computeForces from another copy of
+            //  this membrane (the rank that owns it in parallel): the
+            //  point forces, their density and the diagnostics; the fine
+            //  grid's fields are evaluated only if asked for
+            void setForces
+            (
+                const UList<vector>& pointForces,
+                const UList<vector>& forceDensity,
+                const diagnostics& diag,
+                const bool elastic = true,
+                const bool bending = true
+            );
 
             //- Total elastic strain energy, int W dA_0
             scalar strainEnergy() const;

@@ -57,11 +57,15 @@ namespace
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::capsuleMembrane::computeForces
+void Foam::capsuleMembrane::evaluateForces
 (
     const bool elastic,
-    const bool bending
-)
+    const bool bending,
+    vectorField& pointForces,
+    vectorField& forceDensity,
+    diagnostics& diag,
+    surfaceFields& fields
+) const
 {
     const sphericalHarmonicTransform& F = *fine_;
     const int np = F.nPoints();
@@ -75,17 +79,17 @@ void Foam::capsuleMembrane::computeForces
     // Cartesian tension (fields 0-5) and bending moment (6-11) tensors
     std::vector<double> S(nS*np), Sc(nS*nc), ST(nS*np), SP(nS*np);
 
-    diag_ = diagnostics();
-    diag_.maxTension = -GREAT;
-    diag_.minTension = GREAT;
-    diag_.maxDilation = -GREAT;
-    diag_.minDilation = GREAT;
+    diag = diagnostics();
+    diag.maxTension = -GREAT;
+    diag.minTension = GREAT;
+    diag.maxDilation = -GREAT;
+    diag.minDilation = GREAT;
 
-    fields_.force.resize(np);
-    fields_.T1.resize(np);
-    fields_.T2.resize(np);
-    fields_.dilation.resize(np);
-    fields_.meanCurvature.resize(np);
+    fields.force.resize(np);
+    fields.T1.resize(np);
+    fields.T2.resize(np);
+    fields.dilation.resize(np);
+    fields.meanCurvature.resize(np);
 
     for (int p = 0; p < np; ++p)
     {
@@ -118,15 +122,15 @@ void Foam::capsuleMembrane::computeForces
         const scalar halfTr = 0.5*(T11 + T22);
         const scalar disc = std::sqrt(0.25*sqr(T11 - T22) + sqr(T12));
 
-        fields_.T1[p] = halfTr + disc;
-        fields_.T2[p] = halfTr - disc;
-        fields_.dilation[p] = std::sqrt(I2 + 1);
-        fields_.meanCurvature[p] = g.meanCurvature();
+        fields.T1[p] = halfTr + disc;
+        fields.T2[p] = halfTr - disc;
+        fields.dilation[p] = std::sqrt(I2 + 1);
+        fields.meanCurvature[p] = g.meanCurvature();
 
-        diag_.maxTension = max(diag_.maxTension, fields_.T1[p]);
-        diag_.minTension = min(diag_.minTension, fields_.T2[p]);
-        diag_.maxDilation = max(diag_.maxDilation, fields_.dilation[p]);
-        diag_.minDilation = min(diag_.minDilation, fields_.dilation[p]);
+        diag.maxTension = max(diag.maxTension, fields.T1[p]);
+        diag.minTension = min(diag.minTension, fields.T2[p]);
+        diag.maxDilation = max(diag.maxDilation, fields.dilation[p]);
+        diag.minDilation = min(diag.minDilation, fields.dilation[p]);
 
         if (withBending)
         {
@@ -210,7 +214,7 @@ void Foam::capsuleMembrane::computeForces
     std::vector<double> G(3*np), Gc(3*nc);
     for (int p = 0; p < np; ++p)
     {
-        fields_.force[p] = force[p];
+        fields.force[p] = force[p];
         putVector(G.data(), np, p, force[p]*geo[p].J);
     }
     F.analyse(G.data(), Gc.data(), 3);
@@ -233,8 +237,8 @@ void Foam::capsuleMembrane::computeForces
 
     const surfaceGeometry& coarseGeo = coarseGeometry();
 
-    pointForces_.setSize(npc);
-    forceDensity_.setSize(npc);
+    pointForces.setSize(npc);
+    forceDensity.setSize(npc);
     for (int i = 0; i < C.nLat(); ++i)
     {
         const scalar w = C.weight(i);
@@ -242,11 +246,72 @@ void Foam::capsuleMembrane::computeForces
         {
             const int p = i*C.nLon() + j;
             const vector FJ = getVector(Gp.data(), npc, p);
-            pointForces_[p] = w*FJ;
-            forceDensity_[p] = FJ/coarseGeo[p].J;
-            diag_.maxForceDensity = max(diag_.maxForceDensity, mag(forceDensity_[p]));
+            pointForces[p] = w*FJ;
+            forceDensity[p] = FJ/coarseGeo[p].J;
+            diag.maxForceDensity = max(diag.maxForceDensity, mag(forceDensity[p]));
         }
     }
+}
+
+
+void Foam::capsuleMembrane::computeForces
+(
+    const bool elastic,
+    const bool bending
+)
+{
+    evaluateForces
+    (
+        elastic, bending, pointForces_, forceDensity_, diag_, fields_
+    );
+    fieldsElastic_ = elastic;
+    fieldsBending_ = bending;
+    fieldsStale_ = false;
+}
+
+
+void Foam::capsuleMembrane::setForces
+(
+    const UList<vector>& pointForces,
+    const UList<vector>& forceDensity,
+    const diagnostics& diag,
+    const bool elastic,
+    const bool bending
+)
+{
+    if
+    (
+        pointForces.size() != nPoints()
+     || forceDensity.size() != nPoints()
+    )
+    {
+        FatalErrorInFunction
+            << "forces at " << pointForces.size() << " and "
+            << forceDensity.size() << " points for a membrane of "
+            << nPoints() << " points" << abort(FatalError);
+    }
+    pointForces_ = pointForces;
+    forceDensity_ = forceDensity;
+    diag_ = diag;
+    fieldsElastic_ = elastic;
+    fieldsBending_ = bending;
+    fieldsStale_ = true;
+}
+
+
+const Foam::capsuleMembrane::surfaceFields&
+Foam::capsuleMembrane::fineFields() const
+{
+    if (fieldsStale_)
+    {
+        // The forces came from another rank (setForces): the same
+        // evaluation, for its fields only
+        vectorField F, f;
+        diagnostics d;
+        evaluateForces(fieldsElastic_, fieldsBending_, F, f, d, fields_);
+        fieldsStale_ = false;
+    }
+    return fields_;
 }
 
 
