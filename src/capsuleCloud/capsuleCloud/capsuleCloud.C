@@ -88,6 +88,7 @@ Foam::capsuleCloud::capsuleCloud
     timings_(),
     reported_(),
     stepClock_(true),
+    reportedMoves_(0),
     capsules_(settings_.newCapsules()),
     timeScheme_(membraneTimeScheme::New(*dict_)),
     coupling_(U, eta_, settings_, timings_),
@@ -418,6 +419,18 @@ void Foam::capsuleCloud::reportTimings(const scalar globalSolveTime)
         Pstream::listCombineGather(slowest, maxEqOp<scalar>());
         Info<< "Capsules: ms per part on the slowest rank: ";
         print(slowest);
+        if (coupling_.rankWork().size())
+        {
+            Info<< "Capsules: work per rank in the local sum (kernel"
+                << " evaluations):";
+            for (const scalar w : coupling_.rankWork())
+            {
+                Info<< ' ' << w;
+            }
+            Info<< "; " << coupling_.movedCapsules() - reportedMoves_
+                << " capsules changed rank" << endl;
+            reportedMoves_ = coupling_.movedCapsules();
+        }
     }
     reported_ = timings_;
 }

@@ -162,6 +162,9 @@ class capsuleCloud
         //  included
         clockValue stepClock_;
 
+        //- The capsules' changes of rank at the last report (parallel)
+        label reportedMoves_;
+
         //- The capsules
         PtrList<capsule> capsules_;
 

@@ -30,6 +30,7 @@ void Foam::capsuleCloud::capsulesChanged()
     gapCapsule_.setSize(capsules_.size(), GREAT);
     gapWall_.setSize(capsules_.size(), GREAT);
     localVelocity_.clear();
+    coupling_.capsulesChanged();
 }
 
 

@@ -14,6 +14,7 @@ License
 #include "screenedForcing.H"
 #include "calculatedFvPatchFields.H"
 #include "localPairSum.H"
+#include "balancedOwners.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -77,12 +78,14 @@ Foam::ggemCoupling::ggemCoupling
     timings_(timings),
     contrast_(nullptr)
 {
+    movedCapsules_ = 0;
     if (distributed_)
     {
         Info<< "Capsules: each capsule's own work on one of "
             << Pstream::nProcs() << " ranks (capsule i on rank i mod "
-            << Pstream::nProcs() << "), its membrane forces shared, the"
-            << " membrane velocities summed" << nl;
+            << Pstream::nProcs() << " at first, then shared by the work"
+            << " each took in the last local sum), its membrane forces"
+            << " shared, the membrane velocities summed" << nl;
     }
 }
 
@@ -189,7 +192,41 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
 
 bool Foam::ggemCoupling::owns(const label ci) const
 {
-    return !distributed_ || ci % Pstream::nProcs() == Pstream::myProcNo();
+    if (!distributed_)
+    {
+        return true;
+    }
+    const label rank =
+        (ci < owners_.size() ? owners_[ci] : ci % Pstream::nProcs());
+    return rank == Pstream::myProcNo();
+}
+
+
+void Foam::ggemCoupling::capsulesChanged()
+{
+    owners_.clear();
+}
+
+
+void Foam::ggemCoupling::balanceOwners(const scalarUList& work) const
+{
+    rankWork_.setSize(Pstream::nProcs());
+    rankWork_ = Zero;
+    forAll(work, ci)
+    {
+        rankWork_
+        [
+            ci < owners_.size() ? owners_[ci] : ci % Pstream::nProcs()
+        ] += work[ci];
+    }
+    const labelList before(owners_);
+    owners_ = balancedOwners(work, Pstream::nProcs());
+    forAll(owners_, ci)
+    {
+        const label was =
+            (ci < before.size() ? before[ci] : ci % Pstream::nProcs());
+        movedCapsules_ += (owners_[ci] != was);
+    }
 }
 
 
@@ -237,7 +274,8 @@ const Foam::surfaceProjection& Foam::ggemCoupling::projection
 Foam::tmp<Foam::vectorField> Foam::ggemCoupling::localVelocityAtSources
 (
     const UList<point>& x,
-    const boolUList& mine
+    const boolUList& mine,
+    labelUList* evaluated
 ) const
 {
     if (!sourceBins_.valid())
@@ -246,7 +284,8 @@ Foam::tmp<Foam::vectorField> Foam::ggemCoupling::localVelocityAtSources
     }
     return localPairSum
     (
-        kernel_, *sourceBins_, sourceForces_, nRealSources_, x, mine
+        kernel_, *sourceBins_, sourceForces_, nRealSources_, x, mine,
+        evaluated
     );
 }
 

@@ -43,11 +43,15 @@ Description
 
     All processors hold all sources; a membrane point's global velocity
     comes from the lowest-numbered processor whose cells hold it.  In
-    parallel each capsule's own work in step 1 (the local sum's pairs from
-    its points, its local operator, its near-surface terms) is done by one
-    rank (capsule i by rank i mod P, all capsules alike) and the membrane
-    velocities are summed over the ranks: replicated data, the work
-    divided.
+    parallel each capsule's own work is done by one rank: its membrane
+    forces in step 4 (capsuleCloud, shared with the other ranks) and in
+    step 1 the local sum's pairs from its points, its local operator and
+    its near-surface terms, the membrane velocities summed over the ranks:
+    replicated data, the work divided.  Capsule i is first on rank i mod P;
+    each local sum counts each capsule's work (kernel evaluations, and the
+    closest-point searches and the operator in their measured cost of
+    kernel evaluations) and shares the capsules out anew by it
+    (balancedOwners), the same on every rank.
 
 SourceFiles
     ggemCoupling.C
@@ -152,6 +156,15 @@ class ggemCoupling
         //  the same points
         mutable labelList cellHints_;
 
+        //- The rank that does each capsule's own work (balanceOwners after
+        //  each local sum); empty: capsule i on rank i mod P
+        mutable labelList owners_;
+
+        //- Each rank's work in the last local sum (kernel evaluations),
+        //  and the number of times a capsule changed rank (in all)
+        mutable scalarList rankWork_;
+        mutable label movedCapsules_;
+
         //- The (wrapped) points of that search
         mutable pointField cellHintPoints_;
 
@@ -180,15 +193,23 @@ class ggemCoupling
         //- Add to u at the points x (binned in bins) the plane layer's
         //  correction of the membranes 'from' (and their periodic images)
         //  within planeDefectRange, except a point's own membrane (owner:
-        //  its capsule, or empty for none)
+        //  its capsule, or empty for none).  With work (one per capsule)
+        //  each membrane's cost in the closest-point searches is added to
+        //  it, in kernel evaluations (balanceOwners)
         void correctNearSurfaces
         (
             const UList<point>& x,
             const pointBins& bins,
             const labelUList& owner,
             const labelUList& from,
-            UList<vector>& u
+            UList<vector>& u,
+            scalarUList* work = nullptr
         ) const;
+
+        //- Each capsule's rank for the next steps from its work in kernel
+        //  evaluations, known to every rank (balancedOwners: the same on
+        //  every rank)
+        void balanceOwners(const scalarUList& work) const;
 
         //- The smoothed tangential density J^(-1/2) P S[P J^(1/2) f] of
         //  capsule ci (cached until the next update)
@@ -254,6 +275,23 @@ public:
             //- Whether this rank does capsule ci's own work
             bool owns(const label ci) const;
 
+            //- Capsules left or entered: their ranks anew (i mod P) until
+            //  the next local sum measures their work
+            void capsulesChanged();
+
+            //- Each rank's work in the last local sum, in kernel
+            //  evaluations (parallel with distributed work; else empty)
+            const scalarList& rankWork() const
+            {
+                return rankWork_;
+            }
+
+            //- The number of times a capsule changed rank, since the start
+            label movedCapsules() const
+            {
+                return movedCapsules_;
+            }
+
             //- The global forcing rho_g at the cell centres
             const volVectorField& globalForcing() const
             {
@@ -295,7 +333,8 @@ public:
             tmp<vectorField> localVelocityAtSources
             (
                 const UList<point>& x,
-                const boolUList& mine = boolList()
+                const boolUList& mine = boolList(),
+                labelUList* evaluated = nullptr
             ) const;
 
             //- u_g interpolated at the points (parallel: each from the

@@ -25,13 +25,24 @@ Description
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+namespace
+{
+    // The costs of a closest-point search in kernel evaluations of the
+    // local sum (measured on the suspension box L = 32 on 2 ranks, N 12:
+    // 26 ns per evaluation, 3.2 us per Gauss-Newton step): its scan of the
+    // grid per grid point, and a Gauss-Newton step
+    constexpr Foam::scalar nearestScanCost = 0.04;
+    constexpr Foam::scalar nearestStepCost = 120;
+}
+
 void Foam::ggemCoupling::correctNearSurfaces
 (
     const UList<point>& x,
     const pointBins& bins,
     const labelUList& owner,
     const labelUList& from,
-    UList<vector>& u
+    UList<vector>& u,
+    scalarUList* work
 ) const
 {
     if (!nearSurfaceCorrection_ || x.empty() || from.empty())
@@ -72,6 +83,13 @@ void Foam::ggemCoupling::correctNearSurfaces
                     }
                     const surfaceProjection::foot y =
                         projection(ci).nearest(x[p] - s, range);
+                    if (work)
+                    {
+                        (*work)[ci] +=
+                            nearestScanCost
+                           *(*capsules_)[ci].membrane().nPoints()
+                          + nearestStepCost*y.iterations;
+                    }
                     if (y.distance < range)
                     {
                         u[p] +=

@@ -54,6 +54,11 @@ Foam::tmp<Foam::vectorField> Foam::ggemCoupling::tangentialDensity
 
 namespace
 {
+    // The own-surface operator's cost per capsule over the square of its
+    // points, in kernel evaluations of the local sum (measured on the
+    // suspension box L = 32 on 2 ranks, N 12: 0.74 ms for 288 points)
+    constexpr Foam::scalar ownSurfaceCost = 0.34;
+
     // The parts of a list that belong to each capsule
     Foam::PtrList<Foam::vectorField> split
     (
@@ -127,6 +132,7 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
     }
 
     vectorField u(x.size(), Zero);
+    labelList evaluated;
     if (freeSpace_)
     {
         // Direct sum of the regularised Stokeslets of all points (the
@@ -146,8 +152,19 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
     }
     else
     {
-        // The membrane points are the first sources (ggemCoupling::update)
-        u = localVelocityAtSources(x, distributed_ ? mine : boolList());
+        // The membrane points are the first sources (ggemCoupling::update);
+        // in parallel each target's kernel evaluations are counted, the
+        // work by which the capsules are shared between the ranks
+        if (distributed_)
+        {
+            evaluated.setSize(x.size(), 0);
+        }
+        u = localVelocityAtSources
+        (
+            x,
+            distributed_ ? mine : boolList(),
+            distributed_ ? &evaluated : nullptr
+        );
     }
 
     // The sums at each membrane's own points made its local velocity
@@ -170,12 +187,33 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
         }
     }
 
+    // Each owned capsule's work in kernel evaluations: the pairs from its
+    // points, its own-surface operator's, its closest-point searches
+    const bool balance = evaluated.size() > 0;
+    scalarList work(balance ? capsules.size() : 0, Zero);
+    if (balance)
+    {
+        for (const label ci : mineList)
+        {
+            const label np = offset[ci + 1] - offset[ci];
+            for (label p = offset[ci]; p < offset[ci + 1]; ++p)
+            {
+                work[ci] += evaluated[p];
+            }
+            if (localOperator_->correctsOwnSurface())
+            {
+                work[ci] += ownSurfaceCost*np*np;
+            }
+        }
+    }
+
     // Other membranes within a few 1/xi
     if (nearSurfaceCorrection_)
     {
         correctNearSurfaces
         (
-            x, pointBins(x, kernel_.cutoff()), owner, mineList, u
+            x, pointBins(x, kernel_.cutoff()), owner, mineList, u,
+            balance ? &work : nullptr
         );
     }
 
@@ -186,6 +224,14 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
         Pstream::listCombineScatter(u);
     }
     timings_.local += stepTimings::lap(clock);
+
+    // The capsules' ranks for the next step, by the work measured here
+    if (balance)
+    {
+        Pstream::listCombineGather(work, plusEqOp<scalar>());
+        Pstream::listCombineScatter(work);
+        balanceOwners(work);
+    }
 
     return split(u, offset);
 }

@@ -183,6 +183,7 @@ Foam::surfaceProjection::foot Foam::surfaceProjection::nearest
         out.density = Zero;
         out.distance = std::sqrt(d2);
         out.converged = false;
+        out.iterations = 0;
         return out;
     }
 
@@ -199,7 +200,8 @@ Foam::surfaceProjection::foot Foam::surfaceProjection::nearest
     vector X[6];
     bool converged = false;
     evaluate(chart, theta, phi, X);
-    for (label iter = 0; iter < 50 && !converged; ++iter)
+    label iter = 0;
+    for (; iter < 50 && !converged; ++iter)
     {
         const vector r = x - X[0];
         const vector& aT = X[1];
@@ -266,6 +268,7 @@ Foam::surfaceProjection::foot Foam::surfaceProjection::nearest
     out.density = vector(d[0], d[1], d[2]);
     out.distance = mag(x - X[0]);
     out.converged = converged;
+    out.iterations = iter;
     return out;
 }
 

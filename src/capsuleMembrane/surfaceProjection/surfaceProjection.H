@@ -72,6 +72,7 @@ public:
         vector density;             //!< the density at y
         scalar distance;            //!< |x - y|
         bool converged;             //!< Gauss-Newton met its tolerance
+        label iterations;           //!< its steps (0: out of reach)
     };
 
 

@@ -21,7 +21,8 @@ Foam::tmp<Foam::vectorField> Foam::localPairSum
     const UList<vector>& sourceForces,
     const label nReal,
     const UList<point>& x,
-    const boolUList& mine
+    const boolUList& mine,
+    labelUList* evaluated
 )
 {
     const label nTargets = x.size();
@@ -35,6 +36,7 @@ Foam::tmp<Foam::vectorField> Foam::localPairSum
         }
         const vector& fi = sourceForces[i];
         vector ui(Zero);
+        label n = 0;
         bins.forNeighbours
         (
             x[i],
@@ -45,14 +47,20 @@ Foam::tmp<Foam::vectorField> Foam::localPairSum
                 if (k == i || k >= nTargets)
                 {
                     ui += G.localVelocity(r, sourceForces[j]);
+                    ++n;
                 }
                 else if (k > i)
                 {
                     G.addLocalPair(r, r2, sourceForces[j], fi, ui, u[k]);
+                    ++n;
                 }
             }
         );
         u[i] += ui;
+        if (evaluated)
+        {
+            (*evaluated)[i] += n;
+        }
     }
     return tu;
 }

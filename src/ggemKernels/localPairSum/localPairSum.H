@@ -52,7 +52,8 @@ namespace Foam
 //  from the sources in bins with their forces; nReal real sources.  With
 //  a mask only the pairs from the targets i with mine[i] (each pair is
 //  taken from its lower index): the sum over complementary masks (ranks)
-//  is the whole
+//  is the whole.  With evaluated (x.size()) each target's count of kernel
+//  evaluations is added to it (the work of each target, for balancing it)
 tmp<vectorField> localPairSum
 (
     const screenedStokeslet& G,
@@ -60,7 +61,8 @@ tmp<vectorField> localPairSum
     const UList<vector>& sourceForces,
     const label nReal,
     const UList<point>& x,
-    const boolUList& mine = boolList()
+    const boolUList& mine = boolList(),
+    labelUList* evaluated = nullptr
 );
 
 } // End namespace Foam
