@@ -20,6 +20,38 @@ Description
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+namespace
+{
+    // The lists of all processors, in processor order, on every processor
+    template<class Type>
+    Foam::Field<Type> allProcessors(const Foam::Field<Type>& mine)
+    {
+        using namespace Foam;
+        if (!Pstream::parRun())
+        {
+            return mine;
+        }
+        List<Field<Type>> all(Pstream::nProcs());
+        all[Pstream::myProcNo()] = mine;
+        Pstream::gatherList(all);
+        Pstream::scatterList(all);
+        label n = 0;
+        for (const Field<Type>& f : all)
+        {
+            n += f.size();
+        }
+        Field<Type> out(n);
+        n = 0;
+        for (const Field<Type>& f : all)
+        {
+            SubList<Type>(out, f.size(), n) = f;
+            n += f.size();
+        }
+        return out;
+    }
+}
+
+
 void Foam::capsuleCloud::collectWallFaces()
 {
     if (!contact_->active() || freeSpace())
@@ -46,9 +78,13 @@ void Foam::capsuleCloud::collectWallFaces()
             areas.append(p.magSf()[facei]);
         }
     }
-    walls_.centres.transfer(centres);
-    walls_.normals.transfer(normals);
-    walls_.areas.transfer(areas);
+    // Every processor holds every wall face: a membrane point's nearest
+    // face may be another processor's, and the contact law takes the
+    // nearest only (each processor's own nearest doubled the force of
+    // the points that saw faces of two)
+    walls_.centres = allProcessors(pointField(std::move(centres)));
+    walls_.normals = allProcessors(vectorField(std::move(normals)));
+    walls_.areas = allProcessors(scalarField(std::move(areas)));
 }
 
 
@@ -170,17 +206,22 @@ void Foam::capsuleCloud::addExternalForces()
         // capsules)
         addMembraneContact(x, w, F);
 
-        // The walls: each processor's faces, summed in one exchange
+        // The walls (every processor holds all their faces): each
+        // capsule's on the rank that owns it, summed in one exchange
         List<vectorField> Fw(n);
         forAll(Fw, ci)
         {
             Fw[ci].setSize(x[ci].size(), Zero);
         }
         // (the points moved by whole periods into the domain, where the
-        // wall faces are)
+        // wall faces are; none for the capsules of other ranks)
         List<pointField> xw(n);
         forAll(xw, ci)
         {
+            if (!coupling_.owns(ci))
+            {
+                continue;
+            }
             if (freeSpace())
             {
                 xw[ci] = x[ci];
@@ -191,19 +232,26 @@ void Foam::capsuleCloud::addExternalForces()
             }
         }
         contact_->addWallForces(xw, w, walls_, Fw, gapWall_);
-        vectorField all(offset.last());
-        forAll(Fw, ci)
+        if (coupling_.distributed())
         {
-            SubList<vector>(all, Fw[ci].size(), offset[ci]) = Fw[ci];
+            vectorField all(offset.last());
+            forAll(Fw, ci)
+            {
+                SubList<vector>(all, Fw[ci].size(), offset[ci]) = Fw[ci];
+            }
+            Pstream::listCombineGather(all, plusEqOp<vector>());
+            Pstream::listCombineScatter(all);
+            forAll(Fw, ci)
+            {
+                Fw[ci] = SubList<vector>(all, Fw[ci].size(), offset[ci]);
+            }
+            Pstream::listCombineGather(gapWall_, minEqOp<scalar>());
+            Pstream::listCombineScatter(gapWall_);
         }
-        Pstream::listCombineGather(all, plusEqOp<vector>());
-        Pstream::listCombineScatter(all);
         forAll(F, ci)
         {
-            F[ci] += SubList<vector>(all, F[ci].size(), offset[ci]);
+            F[ci] += Fw[ci];
         }
-        Pstream::listCombineGather(gapWall_, minEqOp<scalar>());
-        Pstream::listCombineScatter(gapWall_);
     }
 
     forAll(capsules_, ci)

@@ -129,8 +129,9 @@ public:
 
         //- Add the forces of the walls on the membranes to F; gap: each
         //  membrane's smallest distance to a wall face's plane (GREAT
-        //  beyond twice the range).  In parallel each processor passes
-        //  its own faces; the caller sums F and takes the smallest gap
+        //  beyond twice the range).  The faces are all the walls' (in
+        //  parallel every processor's: a law may take a point's nearest
+        //  face only); the points may be a subset (empty lists: no work)
         virtual void addWallForces
         (
             const UList<pointField>& x,
