@@ -114,6 +114,20 @@ bool Foam::capsuleCloud::readState()
         c.readState(state.subDict(c.name()));
     }
 
+    // The ranks that did the last local sum, if this run has as many
+    if (coupling_.distributed() && state.found("owners"))
+    {
+        const labelList owners(state.get<labelList>("owners"));
+        if
+        (
+            state.get<label>("ranks") == Pstream::nProcs()
+         && owners.size() == capsules_.size()
+        )
+        {
+            coupling_.setOwners(owners);
+        }
+    }
+
     return true;
 }
 
@@ -130,6 +144,14 @@ bool Foam::capsuleCloud::writeData(Ostream& os) const
     if (release_.valid())
     {
         os.writeEntry("released", release_->released());
+    }
+    // The ranks that did the capsules' last local sum (a restart on as
+    // many ranks sums in the same order)
+    const labelList& owners = coupling_.lastSumOwners();
+    if (coupling_.distributed() && owners.size() == capsules_.size())
+    {
+        os.writeEntry("ranks", Pstream::nProcs());
+        os.writeEntry("owners", owners);
     }
     for (const capsule& c : capsules_)
     {

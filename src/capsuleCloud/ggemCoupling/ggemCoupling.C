@@ -210,22 +210,19 @@ void Foam::ggemCoupling::capsulesChanged()
 
 void Foam::ggemCoupling::balanceOwners(const scalarUList& work) const
 {
+    sumOwners_.setSize(work.size());
     rankWork_.setSize(Pstream::nProcs());
     rankWork_ = Zero;
     forAll(work, ci)
     {
-        rankWork_
-        [
-            ci < owners_.size() ? owners_[ci] : ci % Pstream::nProcs()
-        ] += work[ci];
+        sumOwners_[ci] =
+            (ci < owners_.size() ? owners_[ci] : ci % Pstream::nProcs());
+        rankWork_[sumOwners_[ci]] += work[ci];
     }
-    const labelList before(owners_);
     owners_ = balancedOwners(work, Pstream::nProcs());
     forAll(owners_, ci)
     {
-        const label was =
-            (ci < before.size() ? before[ci] : ci % Pstream::nProcs());
-        movedCapsules_ += (owners_[ci] != was);
+        movedCapsules_ += (owners_[ci] != sumOwners_[ci]);
     }
 }
 

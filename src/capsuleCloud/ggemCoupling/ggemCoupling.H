@@ -160,6 +160,9 @@ class ggemCoupling
         //  each local sum); empty: capsule i on rank i mod P
         mutable labelList owners_;
 
+        //- The ranks that did the capsules' last local sum
+        mutable labelList sumOwners_;
+
         //- Each rank's work in the last local sum (kernel evaluations),
         //  and the number of times a capsule changed rank (in all)
         mutable scalarList rankWork_;
@@ -278,6 +281,21 @@ public:
             //- Capsules left or entered: their ranks anew (i mod P) until
             //  the next local sum measures their work
             void capsulesChanged();
+
+            //- The ranks that did the capsules' last local sum (parallel
+            //  with distributed work; else empty): a restart that takes
+            //  them (setOwners) sums the start state's velocities in the
+            //  same order, and continues bitwise
+            const labelList& lastSumOwners() const
+            {
+                return sumOwners_;
+            }
+
+            //- The capsules' ranks until the next local sum
+            void setOwners(const labelUList& owners)
+            {
+                owners_ = owners;
+            }
 
             //- Each rank's work in the last local sum, in kernel
             //  evaluations (parallel with distributed work; else empty)
