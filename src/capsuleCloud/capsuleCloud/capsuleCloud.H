@@ -243,7 +243,8 @@ class capsuleCloud
         List<vector> imageShifts() const;
 
         //- Add the contact forces between the membranes (points x, weights
-        //  w) to F, with the periodic images; sets gapCapsule_
+        //  w) to F, with the periodic images, on the capsules this rank
+        //  owns; sets their gapCapsule_ (GREAT for the others)
         void addMembraneContact
         (
             const UList<pointField>& x,

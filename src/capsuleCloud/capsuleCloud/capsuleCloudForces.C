@@ -105,10 +105,19 @@ void Foam::capsuleCloud::addMembraneContact
 )
 {
     const label n = x.size();
+
+    // The forces on this rank's capsules only (all, unless distributed),
+    // from every membrane and image
+    boolList mine(n);
+    forAll(mine, ci)
+    {
+        mine[ci] = coupling_.owns(ci);
+    }
+
     const List<vector> shifts(imageShifts());
     if (shifts.size() == 1)
     {
-        contact_->addMembraneForces(x, w, F, gapCapsule_);
+        contact_->addMembraneForces(x, w, F, gapCapsule_, mine);
         return;
     }
 
@@ -151,7 +160,10 @@ void Foam::capsuleCloud::addMembraneContact
         Fs[k] = (k < n ? F[k] : vectorField(xs[k].size(), Zero));
     }
     scalarList gaps(xs.size(), GREAT);
-    contact_->addMembraneForces(xs, ws, Fs, gaps);
+    // (the images are sources only)
+    boolList targets(xs.size(), false);
+    SubList<bool>(targets, n) = mine;
+    contact_->addMembraneForces(xs, ws, Fs, gaps, targets);
     forAll(F, ci)
     {
         F[ci].transfer(Fs[ci]);
@@ -202,17 +214,18 @@ void Foam::capsuleCloud::addExternalForces()
 
     if (contact_->active())
     {
-        // Between membranes: the same on every processor (all hold all
-        // capsules)
-        addMembraneContact(x, w, F);
-
-        // The walls (every processor holds all their faces): each
-        // capsule's on the rank that owns it, summed in one exchange
+        // Each capsule's contact on the rank that owns it (every rank
+        // holds all the membranes and all the wall faces), summed in one
+        // exchange
         List<vectorField> Fw(n);
         forAll(Fw, ci)
         {
             Fw[ci].setSize(x[ci].size(), Zero);
         }
+
+        // Between membranes
+        addMembraneContact(x, w, Fw);
+
         // (the points moved by whole periods into the domain, where the
         // wall faces are; none for the capsules of other ranks)
         List<pointField> xw(n);
@@ -231,6 +244,7 @@ void Foam::capsuleCloud::addExternalForces()
                 xw[ci] = coupling_.wrapped(x[ci]);
             }
         }
+        // The walls
         contact_->addWallForces(xw, w, walls_, Fw, gapWall_);
         if (coupling_.distributed())
         {
@@ -247,6 +261,8 @@ void Foam::capsuleCloud::addExternalForces()
             }
             Pstream::listCombineGather(gapWall_, minEqOp<scalar>());
             Pstream::listCombineScatter(gapWall_);
+            Pstream::listCombineGather(gapCapsule_, minEqOp<scalar>());
+            Pstream::listCombineScatter(gapCapsule_);
         }
         forAll(F, ci)
         {

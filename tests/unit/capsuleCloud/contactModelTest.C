@@ -49,7 +49,7 @@ TEST_CASE("softRepulsion: two parallel surfaces at gap h push with p(h)", "[cont
         F[0].setSize(x[0].size(), Zero);
         F[1].setSize(x[1].size(), Zero);
         scalarList gap(2);
-        model.addMembraneForces(x, w, F, gap);
+        model.addMembraneForces(x, w, F, gap, boolList());
 
         // The point nearest the patch's centre, far from its edges
         label c = 0;
@@ -89,7 +89,7 @@ TEST_CASE("softRepulsion: forces between membranes are equal and opposite", "[co
         }
     }
     scalarList gap(3);
-    model.addMembraneForces(x, w, F, gap);
+    model.addMembraneForces(x, w, F, gap, boolList());
     vector total(Zero);
     scalar size = 0;
     for (const vectorField& f : F)
@@ -100,6 +100,61 @@ TEST_CASE("softRepulsion: forces between membranes are equal and opposite", "[co
     INFO("total " << mag(total) << " of " << size);
     CHECK(size > 0);
     CHECK(mag(total) < 1e-12*size);
+}
+
+
+TEST_CASE("softRepulsion: the forces on some membranes only (a rank's)", "[contact]")
+{
+    // Targets a subset: their forces and gaps as from the whole
+    // evaluation, the others' F untouched and gap GREAT; two complementary
+    // subsets add up to the whole exactly (the ranks' sum)
+    const contactModels::softRepulsion model(0.3, 50);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-0.4, 0.4), uw(0.01, 0.05);
+    List<pointField> x(4);
+    List<scalarField> w(4);
+    forAll(x, a)
+    {
+        x[a].setSize(150);
+        w[a].setSize(150);
+        forAll(x[a], p)
+        {
+            x[a][p] = point(0.25*a + u(rng), u(rng), u(rng));
+            w[a][p] = uw(rng);
+        }
+    }
+    const auto run = [&](const boolList& targets, List<vectorField>& F, scalarList& gap)
+    {
+        F.setSize(x.size());
+        forAll(F, a)
+        {
+            F[a].setSize(x[a].size(), Zero);
+        }
+        gap.setSize(x.size());
+        model.addMembraneForces(x, w, F, gap, targets);
+    };
+    List<vectorField> Fall, F0, F1;
+    scalarList gAll, g0, g1;
+    run(boolList(), Fall, gAll);
+    const boolList even({true, false, true, false});
+    boolList odd(even.size());
+    forAll(odd, a)
+    {
+        odd[a] = !even[a];
+    }
+    run(even, F0, g0);
+    run(odd, F1, g1);
+    forAll(x, a)
+    {
+        const List<vectorField>& Fmine = even[a] ? F0 : F1;
+        const List<vectorField>& Fother = even[a] ? F1 : F0;
+        CHECK(max(mag(Fall[a])) > 0);
+        CHECK(max(mag(Fmine[a] - Fall[a])) == 0);
+        CHECK(max(mag(Fother[a])) == 0);
+        CHECK(max(mag(F0[a] + F1[a] - Fall[a])) == 0);
+        CHECK((even[a] ? g0 : g1)[a] == gAll[a]);
+        CHECK((even[a] ? g1 : g0)[a] == GREAT);
+    }
 }
 
 

@@ -46,6 +46,7 @@ SourceFiles
 #include "pointField.H"
 #include "scalarField.H"
 #include "vectorField.H"
+#include "boolList.H"
 #include "autoPtr.H"
 #include "runTimeSelectionTables.H"
 
@@ -118,13 +119,16 @@ public:
         //- Add the forces between membranes to F (one field per membrane,
         //  at its points x with area weights w); gap: each membrane's
         //  smallest distance to another membrane's points (GREAT beyond
-        //  twice the range)
+        //  twice the range).  Only on the membranes a with targets[a]
+        //  (empty: all), from all: the others' F is left and their gap
+        //  GREAT (each rank its own capsules; periodic images as sources)
         virtual void addMembraneForces
         (
             const UList<pointField>& x,
             const UList<scalarField>& w,
             UList<vectorField>& F,
-            scalarList& gap
+            scalarList& gap,
+            const boolUList& targets
         ) const = 0;
 
         //- Add the forces of the walls on the membranes to F; gap: each

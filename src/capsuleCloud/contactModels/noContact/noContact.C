@@ -40,7 +40,8 @@ void Foam::contactModels::noContact::addMembraneForces
     const UList<pointField>&,
     const UList<scalarField>&,
     UList<vectorField>&,
-    scalarList& gap
+    scalarList& gap,
+    const boolUList&
 ) const
 {
     gap = GREAT;

@@ -76,7 +76,8 @@ public:
             const UList<pointField>& x,
             const UList<scalarField>& w,
             UList<vectorField>& F,
-            scalarList& gap
+            scalarList& gap,
+            const boolUList& targets
         ) const;
 
         virtual void addWallForces

@@ -92,7 +92,8 @@ void Foam::contactModels::softRepulsion::addMembraneForces
     const UList<pointField>& x,
     const UList<scalarField>& w,
     UList<vectorField>& F,
-    scalarList& gap
+    scalarList& gap,
+    const boolUList& targets
 ) const
 {
     gap = GREAT;
@@ -126,6 +127,10 @@ void Foam::contactModels::softRepulsion::addMembraneForces
 
     forAll(x, a)
     {
+        if (targets.size() && !targets[a])
+        {
+            continue;
+        }
         forAll(x[a], p)
         {
             vector f(Zero);
