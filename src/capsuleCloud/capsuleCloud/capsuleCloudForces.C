@@ -15,6 +15,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "capsuleCloud.H"
+#include "ListListOps.H"
 #include "Time.H"
 #include "wallPolyPatch.H"
 
@@ -35,19 +36,7 @@ namespace
         all[Pstream::myProcNo()] = mine;
         Pstream::gatherList(all);
         Pstream::scatterList(all);
-        label n = 0;
-        for (const Field<Type>& f : all)
-        {
-            n += f.size();
-        }
-        Field<Type> out(n);
-        n = 0;
-        for (const Field<Type>& f : all)
-        {
-            SubList<Type>(out, f.size(), n) = f;
-            n += f.size();
-        }
-        return out;
+        return ListListOps::combine<Field<Type>>(all, accessOp<Field<Type>>());
     }
 }
 

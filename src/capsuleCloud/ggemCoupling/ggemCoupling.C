@@ -192,13 +192,13 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
 
 bool Foam::ggemCoupling::owns(const label ci) const
 {
-    if (!distributed_)
-    {
-        return true;
-    }
-    const label rank =
-        (ci < owners_.size() ? owners_[ci] : ci % Pstream::nProcs());
-    return rank == Pstream::myProcNo();
+    return !distributed_ || ownerOf(ci) == Pstream::myProcNo();
+}
+
+
+Foam::label Foam::ggemCoupling::ownerOf(const label ci) const
+{
+    return ci < owners_.size() ? owners_[ci] : ci % Pstream::nProcs();
 }
 
 
@@ -215,8 +215,7 @@ void Foam::ggemCoupling::balanceOwners(const scalarUList& work) const
     rankWork_ = Zero;
     forAll(work, ci)
     {
-        sumOwners_[ci] =
-            (ci < owners_.size() ? owners_[ci] : ci % Pstream::nProcs());
+        sumOwners_[ci] = ownerOf(ci);
         rankWork_[sumOwners_[ci]] += work[ci];
     }
     owners_ = balancedOwners(work, Pstream::nProcs());

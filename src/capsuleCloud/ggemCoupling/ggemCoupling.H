@@ -209,6 +209,9 @@ class ggemCoupling
             scalarUList* work = nullptr
         ) const;
 
+        //- The rank of capsule ci's own work (distributed)
+        label ownerOf(const label ci) const;
+
         //- Each capsule's rank for the next steps from its work in kernel
         //  evaluations, known to every rank (balancedOwners: the same on
         //  every rank)
