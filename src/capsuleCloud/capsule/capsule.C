@@ -36,7 +36,7 @@ Foam::capsule::capsule
     velocity_(membrane_->nPoints(), Zero),
     velocity0_(),
     hasVelocity0_(false),
-    targetVolume_(membrane_->fineGeometry().volume()),
+    targetVolume_(membrane_->measures().volume),
     volumeCorrected_(0),
     volumeFlux_(0),
     periodShift_(Zero),
@@ -52,7 +52,7 @@ Foam::capsule::capsule
 
 Foam::point Foam::capsule::unwrappedCentre() const
 {
-    return membrane_->fineGeometry().centroid() - periodShift_;
+    return membrane_->measures().centroid - periodShift_;
 }
 
 
@@ -118,9 +118,9 @@ void Foam::capsule::move
     if (correction == volumeCorrectionType::volume)
     {
         // Shift the points along the normal by (V0 - V)/A
-        const surfaceGeometry& fine = m.fineGeometry();
-        const scalar area = fine.area();
-        const scalar dn = (targetVolume_ - fine.volume())/area;
+        const capsuleMembrane::shapeMeasures& fine = m.measures();
+        const scalar area = fine.area;
+        const scalar dn = (targetVolume_ - fine.volume)/area;
         const surfaceGeometry& coarse = m.coarseGeometry();
         pointField xc(m.points());
         forAll(xc, p)

@@ -332,7 +332,7 @@ Foam::scalar Foam::capsuleCloud::minPointSpacing() const
     for (const capsule& c : capsules_)
     {
         const capsuleMembrane& m = c.membrane();
-        ds = min(ds, std::sqrt(m.fineGeometry().area()/m.nPoints()));
+        ds = min(ds, std::sqrt(m.measures().area/m.nPoints()));
     }
     return ds;
 }
@@ -364,7 +364,7 @@ Foam::scalar Foam::capsuleCloud::stableTimeStep() const
         const scalar EB = m.bendingModulus();
         const scalar kMax =
             constant::mathematical::pi
-           /std::sqrt(m.fineGeometry().area()/m.nPoints());
+           /std::sqrt(m.measures().area/m.nPoints());
         for (label i = 1; i <= nSamples; ++i)
         {
             const scalar k = kMax*i/nSamples;

@@ -129,7 +129,7 @@ void Foam::capsuleCloud::checkSetup() const
     for (const capsule& c : capsules_)
     {
         const pointField x(c.membrane().points());
-        const point centre = c.membrane().fineGeometry().centroid();
+        const point centre = c.membrane().measures().centroid;
         if (coupling_.pointsOutside(List<point>(1, centre)).size())
         {
             FatalIOErrorInFunction(*dict_)
@@ -152,7 +152,9 @@ void Foam::capsuleCloud::checkSetup() const
     // No two capsules overlapping
     forAll(capsules_, i)
     {
-        const surfaceGeometry& gi = capsules_[i].membrane().fineGeometry();
+        // Its fine grid built only if a neighbour is near, and not kept
+        std::unique_ptr<surfaceGeometry> built;
+        const surfaceGeometry* gi = nullptr;
         const boundBox bi(capsules_[i].membrane().points(), false);
         for (label j = i + 1; j < capsules_.size(); ++j)
         {
@@ -161,10 +163,14 @@ void Foam::capsuleCloud::checkSetup() const
             {
                 continue;
             }
+            if (!gi)
+            {
+                gi = &capsules_[i].membrane().fineGeometry(built);
+            }
             const pointField xj(capsules_[j].membrane().points());
             for (const point& p : xj)
             {
-                if (winding(gi, p) > 0.5)
+                if (winding(*gi, p) > 0.5)
                 {
                     FatalIOErrorInFunction(*dict_)
                         << "capsules " << capsules_[i].name() << " and "
@@ -304,16 +310,16 @@ Foam::string Foam::capsuleCloud::findInstability() const
                 + Foam::name(d.maxDilation) + ")";
         }
 
-        const surfaceGeometry& g = m.fineGeometry();
-        for (label p = 0; p < g.size(); ++p)
+        // The fine grid's integrals only: keeping every membrane's fine
+        // grid for this check was most of a suspension's heap
+        const capsuleMembrane::shapeMeasures& g = m.measures();
+        if (g.folded >= 0)
         {
-            if (g[p].J <= 0 || !std::isfinite(g[p].J))
-            {
-                return "capsule " + c.name() + ": the membrane folded (zero or"
-                    " negative area element near " + Foam::name(g[p].x) + ")";
-            }
+            return "capsule " + c.name() + ": the membrane folded (zero or"
+                " negative area element near " + Foam::name(g.foldedPoint)
+              + ")";
         }
-        const scalar V = g.volume();
+        const scalar V = g.volume;
         if (!(V > 0.5*c.targetVolume() && V < 2*c.targetVolume()))
         {
             return "capsule " + c.name() + ": the volume changed to "
@@ -341,7 +347,9 @@ Foam::string Foam::capsuleCloud::findInstability() const
         }
         forAll(capsules_, i)
         {
-            const surfaceGeometry& gi = capsules_[i].membrane().fineGeometry();
+            // Its fine grid built at the first point within its box only
+            std::unique_ptr<surfaceGeometry> built;
+            const surfaceGeometry* gi = nullptr;
             forAll(capsules_, j)
             {
                 if (j == i)
@@ -359,7 +367,15 @@ Foam::string Foam::capsuleCloud::findInstability() const
                     {
                         const point& p0 = all[k];
                         const point p(p0 + s);
-                        if (bb[i].contains(p) && inside(gi, p))
+                        if (!bb[i].contains(p))
+                        {
+                            continue;
+                        }
+                        if (!gi)
+                        {
+                            gi = &capsules_[i].membrane().fineGeometry(built);
+                        }
+                        if (inside(*gi, p))
                         {
                             return "capsules " + capsules_[i].name() + " and "
                                 + capsules_[j].name() + " crossed (the point "

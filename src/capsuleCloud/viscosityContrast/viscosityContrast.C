@@ -79,7 +79,7 @@ Foam::viscosityContrast::layer Foam::viscosityContrast::makeLayer
             l.nw[g][p] = geo[p].w*geo[p].n;
         }
     }
-    l.centre = m.fineGeometry().centroid();
+    l.centre = m.measures().centroid;
     scalar R = 0;
     for (const point& x : l.x[gridCoarse])
     {

@@ -187,13 +187,13 @@ bool Foam::functionObjects::capsuleTimeSeries::execute()
         }
         const capsuleMembrane& m = c.membrane();
 
-        const surfaceGeometry& fine = m.fineGeometry();
-        const scalar V = fine.volume();
+        const capsuleMembrane::shapeMeasures& fine = m.measures();
+        const scalar V = fine.volume;
         const vector centre = c.unwrappedCentre();
         scalar D, incl;
         surfaceGeometry::taylorDeformation
         (
-            fine.secondMoment(),
+            fine.secondMoment,
             s.flowDirection(),
             s.gradientDirection(),
             D,
@@ -220,7 +220,7 @@ bool Foam::functionObjects::capsuleTimeSeries::execute()
         os  << time << ' ' << centre.x() << ' ' << centre.y() << ' '
             << centre.z() << ' ' << uMean.x() << ' ' << uMean.y() << ' '
             << uMean.z() << ' ' << D << ' ' << incl << ' '
-            << fine.area()/m.referenceArea() << ' ' << V/m.referenceVolume()
+            << fine.area/m.referenceArea() << ' ' << V/m.referenceVolume()
             << ' ' << d.maxDilation << ' ' << d.minDilation << ' '
             << d.maxTension << ' ' << d.minTension << ' '
             << d.maxForceDensity << ' ' << c.volumeFlux() << ' '

@@ -94,7 +94,7 @@ bool Foam::functionObjects::suspensionStress::execute()
         row.clear();
         stressletOf.values(*cloud, c, row);
         sum += symmTensor(row[0], row[1], row[2], row[3], row[4], row[5]);
-        Vc += c.membrane().fineGeometry().volume();
+        Vc += c.membrane().measures().volume;
     }
     const symmTensor Sigma(sum/V);
     const scalar s11 = e1 & Sigma & e1;

@@ -429,10 +429,59 @@ const Foam::surfaceGeometry& Foam::capsuleMembrane::fineGeometry() const
 }
 
 
+const Foam::surfaceGeometry& Foam::capsuleMembrane::fineGeometry
+(
+    std::unique_ptr<surfaceGeometry>& built
+) const
+{
+    if (fineGeometry_)
+    {
+        return *fineGeometry_;
+    }
+    built.reset(new surfaceGeometry(*fine_, coeffs_.data(), N_, false));
+    return *built;
+}
+
+
+const Foam::capsuleMembrane::shapeMeasures&
+Foam::capsuleMembrane::measures() const
+{
+    if (!measures_)
+    {
+        // Not cached for this: a cloud's checks and series ask every
+        // membrane for these, and keeping every fine grid for them was the
+        // largest part of a suspension's heap
+        std::unique_ptr<surfaceGeometry> built;
+        const surfaceGeometry& g = fineGeometry(built);
+
+        std::unique_ptr<shapeMeasures> s(new shapeMeasures());
+        s->area = g.area();
+        s->volume = g.volume();
+        s->centroid = g.centroid();
+        s->secondMoment = g.secondMoment();
+        s->strainEnergy = strainEnergy(g);
+        s->folded = -1;
+        s->foldedPoint = Zero;
+        for (label p = 0; p < g.size(); ++p)
+        {
+            if (g[p].J <= 0 || !std::isfinite(g[p].J))
+            {
+                s->folded = p;
+                s->foldedPoint = g[p].x;
+                break;
+            }
+        }
+        measures_ = std::move(s);
+    }
+    return *measures_;
+}
+
+
 void Foam::capsuleMembrane::clearGeometry()
 {
     coarseGeometry_.reset();
     fineGeometry_.reset();
+    measures_.reset();
 }
 
 

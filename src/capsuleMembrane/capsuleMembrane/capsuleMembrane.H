@@ -114,6 +114,20 @@ public:
         std::vector<scalar> meanCurvature;
     };
 
+    //- The fine grid's integrals of the current shape: what most users
+    //  of the fine geometry need, a few numbers instead of the grid
+    struct shapeMeasures
+    {
+        scalar area;                    //!< surface area
+        scalar volume;                  //!< enclosed volume
+        vector centroid;                //!< centroid of the volume
+        symmTensor secondMoment;        //!< int_V (x - c)(x - c) dV
+        scalar strainEnergy;            //!< int W dA_0
+        label folded;                   //!< first point with J <= 0 or
+                                        //!< not finite (-1: none)
+        point foldedPoint;              //!< its position
+    };
+
     //- Supported degree bounds
     static const label minN = 4;
     static const label maxN = 64;
@@ -171,6 +185,10 @@ private:
         mutable std::unique_ptr<surfaceGeometry> coarseGeometry_;
         mutable std::unique_ptr<surfaceGeometry> fineGeometry_;
 
+        //- The fine grid's integrals of the current coefficients, built at
+        //  the first use after a change
+        mutable std::unique_ptr<shapeMeasures> measures_;
+
 
     // Private Member Functions
 
@@ -206,6 +224,9 @@ private:
 
         //- Drop the cached geometry (the coefficients changed)
         void clearGeometry();
+
+        //- The strain energy int W dA_0 of a fine-grid geometry
+        scalar strainEnergy(const surfaceGeometry& geo) const;
 
 
 public:
@@ -371,8 +392,25 @@ public:
             const surfaceGeometry& coarseGeometry() const;
 
             //- Geometry (no curvature) on the fine grid, cached until the
-            //  coefficients change
+            //  coefficients change.  It holds 34 numbers per fine point:
+            //  where only its integrals are needed, measures() gives them
+            //  without keeping it
             const surfaceGeometry& fineGeometry() const;
+
+            //- The fine grid's integrals (area, volume, centroid, second
+            //  moment, strain energy, first folded point), from the cached
+            //  fine geometry if built, else from one built and dropped;
+            //  cached until the coefficients change (the same values as
+            //  fineGeometry()'s, bitwise)
+            const shapeMeasures& measures() const;
+
+            //- The fine geometry without caching it: the cached one if
+            //  built, else one built into 'built', which the caller keeps
+            //  for as long as it needs it
+            const surfaceGeometry& fineGeometry
+            (
+                std::unique_ptr<surfaceGeometry>& built
+            ) const;
 
             scalar referenceArea() const
             {

@@ -317,8 +317,15 @@ Foam::capsuleMembrane::fineFields() const
 
 Foam::scalar Foam::capsuleMembrane::strainEnergy() const
 {
-    const surfaceGeometry& geo = fineGeometry();
+    return measures().strainEnergy;
+}
 
+
+Foam::scalar Foam::capsuleMembrane::strainEnergy
+(
+    const surfaceGeometry& geo
+) const
+{
     scalar E = 0;
     for (label p = 0; p < geo.size(); ++p)
     {

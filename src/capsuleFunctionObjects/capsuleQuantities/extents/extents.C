@@ -54,7 +54,8 @@ void Foam::capsuleQuantities::extents::values
     const sphericalHarmonicTransform& sht = m.fineTransform();
     const std::vector<double>& coeffs = m.coefficients();
     const int N = m.N();
-    const surfaceGeometry& g = m.fineGeometry();
+    std::unique_ptr<surfaceGeometry> built;
+    const surfaceGeometry& g = m.fineGeometry(built);
 
     // The poles, which the grid leaves out
     double north[3], south[3];

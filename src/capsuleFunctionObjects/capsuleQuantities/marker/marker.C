@@ -62,7 +62,7 @@ void Foam::capsuleQuantities::marker::values
             << ": the membrane has " << g.size() << " points"
             << exit(FatalError);
     }
-    const vector r(g[p].x - m.fineGeometry().centroid());
+    const vector r(g[p].x - m.measures().centroid);
     row.append(r.x());
     row.append(r.y());
     row.append(r.z());

@@ -50,7 +50,7 @@ void Foam::capsuleQuantities::stresslet::values
 ) const
 {
     const capsuleMembrane& m = c.membrane();
-    const point xc = m.fineGeometry().centroid();
+    const point xc = m.measures().centroid;
     const pointField x(m.points());
     const vectorField& F = m.pointForces();
 
