@@ -36,6 +36,7 @@ Foam::ggemCoupling::ggemCoupling
     fixedPoints_(settings.fixedPoints()),
     fixedForces_(settings.fixedForces()),
     sources_(),
+    sourceOrigin_(),
     sourceForces_(),
     sourceBins_(),
     sourceBounds_(),
@@ -51,7 +52,6 @@ Foam::ggemCoupling::ggemCoupling
     capsuleRadii_(),
     smoothedDensities_(),
     projections_(),
-    nRealSources_(0),
     // Bins of half the cut-off: a query visits 3.7 times the points within
     // the cut-off instead of 6.4 (pointBins)
     cellBins_
@@ -131,6 +131,7 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
 
     if (freeSpace_)
     {
+        sourceOrigin_ = identity(pts.size());
         sources_.transfer(pts);
         sourceForces_.transfer(fs);
         timings_.spreading += stepTimings::lap(clock);
@@ -141,10 +142,10 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
     if (pts.empty())
     {
         sources_.clear();
+        sourceOrigin_.clear();
         sourceForces_.clear();
         sourceBins_.clear();
         sourceBounds_ = boundBox();
-        nRealSources_ = 0;
         shifts_ = List<vector>(1, Zero);
         rhoGlobal_.primitiveFieldRef() = Zero;
         rhoGlobal_.correctBoundaryConditions();
@@ -153,24 +154,47 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
         return;
     }
 
-    // With their periodic images within the cut-off of the domain
+    // With their periodic images within the cut-off of a target: this
+    // rank's cells and faces, and every membrane point (the local sum's
+    // targets).  An image beyond adds nothing to any sum; all of them,
+    // every point once per period shift, were most of a suspension's heap
+    // on every rank.  The bins are those of all the images (the box of
+    // their union), so that each sum runs in the order it would over all
     const boundBox bb(pts, false);
     shifts_ = lattice_.shifts(bb, kernel_.cutoff());
     const List<vector>& shifts = shifts_;
-    sources_.setSize(pts.size()*shifts.size());
-    sourceForces_.setSize(sources_.size());
-    label k = 0;
+    boundBox reach(bb);
+    reach.add(boundBox(mesh_.points(), false));
+    reach.min() -= vector::uniform(kernel_.cutoff());
+    reach.max() += vector::uniform(kernel_.cutoff());
+    // The real points first: the local sum's targets are the first ones
+    boundBox grid(bb);
+    DynamicList<point> xs(pts);
+    DynamicList<label> origin(identity(pts.size()));
+    DynamicList<vector> fxs(fs);
     for (const vector& s : shifts)
     {
+        if (magSqr(s) == 0)
+        {
+            continue;
+        }
+        grid.add(bb.min() + s);
+        grid.add(bb.max() + s);
         forAll(pts, i)
         {
-            sources_[k] = pts[i] + s;
-            sourceForces_[k] = fs[i];
-            ++k;
+            const point y(pts[i] + s);
+            if (reach.contains(y))
+            {
+                xs.append(y);
+                origin.append(i);
+                fxs.append(fs[i]);
+            }
         }
     }
-    sourceBins_.reset(new pointBins(sources_, 0.5*kernel_.cutoff()));
-    nRealSources_ = pts.size();
+    sources_.transfer(xs);
+    sourceOrigin_.transfer(origin);
+    sourceForces_.transfer(fxs);
+    sourceBins_.reset(new pointBins(sources_, 0.5*kernel_.cutoff(), grid));
     sourceBounds_ = boundBox(sources_, false);
 
     // rho_g = sum_i f_i g(x - x_i) at the cell centres (each cell a sum
@@ -280,7 +304,7 @@ Foam::tmp<Foam::vectorField> Foam::ggemCoupling::localVelocityAtSources
     }
     return localPairSum
     (
-        kernel_, *sourceBins_, sourceForces_, nRealSources_, x, mine,
+        kernel_, *sourceBins_, sourceForces_, sourceOrigin_, x, mine,
         evaluated
     );
 }

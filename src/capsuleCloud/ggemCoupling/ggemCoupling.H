@@ -110,8 +110,11 @@ class ggemCoupling
         pointField fixedPoints_;
         vectorField fixedForces_;
 
-        //- Sources: membrane points and their periodic images, point forces
+        //- Sources: membrane points and fixed point forces, then their
+        //  periodic images within the cut-off of this rank's targets; the
+        //  real source of which each is the image
         pointField sources_;
+        labelList sourceOrigin_;
         vectorField sourceForces_;
         autoPtr<pointBins> sourceBins_;
         boundBox sourceBounds_;
@@ -139,9 +142,6 @@ class ggemCoupling
         //  the near-surface correction, built when first needed per update
         mutable PtrList<vectorField> smoothedDensities_;
         mutable PtrList<surfaceProjection> projections_;
-
-        //- Sources before their images (membrane points, then fixed ones)
-        label nRealSources_;
 
         //- Cell centres in bins (the mesh does not move)
         autoPtr<pointBins> cellBins_;

@@ -19,7 +19,7 @@ Foam::tmp<Foam::vectorField> Foam::localPairSum
     const screenedStokeslet& G,
     const pointBins& bins,
     const UList<vector>& sourceForces,
-    const label nReal,
+    const labelUList& origin,
     const UList<point>& x,
     const boolUList& mine,
     labelUList* evaluated
@@ -43,7 +43,7 @@ Foam::tmp<Foam::vectorField> Foam::localPairSum
             G.cutoff(),
             [&](const label j, const vector& r, const scalar r2)
             {
-                const label k = j % nReal;
+                const label k = origin[j];
                 if (k == i || k >= nTargets)
                 {
                     ui += G.localVelocity(r, sourceForces[j]);

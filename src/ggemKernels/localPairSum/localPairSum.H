@@ -16,9 +16,10 @@ Group
 
 Description
     The local velocity u_i = sum_j G_l(x_i - y_j).f_j at the first nTargets
-    of nReal real source points from all sources y_j (the real ones and
-    their periodic images, stored image-major: source j is real point
-    j % nReal moved by a period), by symmetric pairs: the pair (i, image of
+    real source points from all sources y_j (the real ones first, then
+    periodic images: source j is real point origin[j] moved by a period,
+    and the images may be only those within the cut-off of the targets),
+    by symmetric pairs: the pair (i, image of
     k by s) and its mirror (k, image of i by -s) share G_l(r) (G_l is even),
     so each is evaluated once, from the lower index; sources beyond
     nTargets (fixed point forces) and a point's own images are summed
@@ -49,7 +50,8 @@ namespace Foam
 {
 
 //- u_l at the targets x (the first x.size() real sources, in their order)
-//  from the sources in bins with their forces; nReal real sources.  With
+//  from the sources in bins with their forces; origin[j]: the real source
+//  of which source j is an image (j for the real ones).  With
 //  a mask only the pairs from the targets i with mine[i] (each pair is
 //  taken from its lower index): the sum over complementary masks (ranks)
 //  is the whole.  With evaluated (x.size()) each target's count of kernel
@@ -59,7 +61,7 @@ tmp<vectorField> localPairSum
     const screenedStokeslet& G,
     const pointBins& bins,
     const UList<vector>& sourceForces,
-    const label nReal,
+    const labelUList& origin,
     const UList<point>& x,
     const boolUList& mine = boolList(),
     labelUList* evaluated = nullptr

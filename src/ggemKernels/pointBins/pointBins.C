@@ -37,8 +37,50 @@ Foam::pointBins::pointBins(const UList<point>& points, const scalar binSize)
         start_.setSize(2, 0);
         return;
     }
+    sort(points, boundBox(points, false));
+}
 
-    boundBox bb(points, false);
+
+Foam::pointBins::pointBins
+(
+    const UList<point>& points,
+    const scalar binSize,
+    const boundBox& grid
+)
+:
+    points_(points.size()),
+    index_(points.size()),
+    origin_(Zero),
+    h_(binSize),
+    invH_(1/binSize),
+    nx_(1),
+    ny_(1),
+    nz_(1),
+    start_()
+{
+    if (binSize <= 0)
+    {
+        FatalErrorInFunction
+            << "bin size must be positive, got " << binSize << exit(FatalError);
+    }
+
+    if (points.empty() || !grid.valid())
+    {
+        start_.setSize(2, 0);
+        if (points.size())
+        {
+            sort(points, boundBox(points, false));
+        }
+        return;
+    }
+    sort(points, grid);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::pointBins::sort(const UList<point>& points, const boundBox& bb)
+{
     origin_ = bb.min();
     const vector span = bb.span();
     nx_ = max(label(span.x()/h_) + 1, 1);

@@ -78,6 +78,9 @@ class pointBins
         //- Bin coordinates of a position, clipped to the grid
         inline label coord(const scalar x, const scalar o, const label n) const;
 
+        //- Sort the points into the grid of bins covering grid
+        void sort(const UList<point>& points, const boundBox& grid);
+
 
 public:
 
@@ -85,6 +88,18 @@ public:
 
         //- Sort points into bins of size at least binSize
         pointBins(const UList<point>& points, const scalar binSize);
+
+        //- Sort points into the bins of size at least binSize of a given
+        //  box (it holds the points; those outside fall in its edge bins):
+        //  the bins, and so the order of every query, of a larger set
+        //  whose box it is, when the points are part of that set in the
+        //  same order
+        pointBins
+        (
+            const UList<point>& points,
+            const scalar binSize,
+            const boundBox& grid
+        );
 
 
     // Member Functions

@@ -271,8 +271,13 @@ TEST_CASE("localPairSum: the symmetric pair sum equals the one-sided sum, images
         }
     }
     const pointBins bins(sources, 1.0);
+    labelList origin(sources.size());
+    forAll(origin, j)
+    {
+        origin[j] = j % nReal;
+    }
     const pointField x(SubList<point>(real, nTargets));
-    const vectorField pair(localPairSum(G, bins, forces, nReal, x));
+    const vectorField pair(localPairSum(G, bins, forces, origin, x));
 
     double err = 0, size = 0;
     forAll(x, i)
@@ -302,8 +307,8 @@ TEST_CASE("localPairSum: the symmetric pair sum equals the one-sided sum, images
         even[i] = (i/30) % 2 == 0;
         odd[i] = !even[i];
     }
-    const vectorField a(localPairSum(G, bins, forces, nReal, x, even));
-    const vectorField b(localPairSum(G, bins, forces, nReal, x, odd));
+    const vectorField a(localPairSum(G, bins, forces, origin, x, even));
+    const vectorField b(localPairSum(G, bins, forces, origin, x, odd));
     double errSplit = 0, errPart = 0;
     forAll(x, i)
     {
@@ -313,6 +318,45 @@ TEST_CASE("localPairSum: the symmetric pair sum equals the one-sided sum, images
     INFO("split: " << errSplit << ", one part alone off by " << errPart);
     CHECK(errSplit < 1e-13*size);
     CHECK(errPart > 1e-3*size);
+
+    // Only the images within the cut-off of the targets' box (as the
+    // coupling keeps them), in the bins of the whole set's box: the same
+    // sum bitwise, from fewer sources
+    boundBox reach(x, false);
+    reach.min() -= vector::uniform(G.cutoff());
+    reach.max() += vector::uniform(G.cutoff());
+    DynamicList<point> kept;
+    DynamicList<vector> keptForces;
+    DynamicList<label> keptOrigin;
+    forAll(sources, j)
+    {
+        if (j < nReal || reach.contains(sources[j]))
+        {
+            kept.append(sources[j]);
+            keptForces.append(forces[j]);
+            keptOrigin.append(origin[j]);
+        }
+    }
+    const pointBins keptBins(kept, 1.0, boundBox(sources, false));
+    const vectorField c(localPairSum(G, keptBins, keptForces, keptOrigin, x));
+    label different = 0;
+    forAll(x, i)
+    {
+        different += (c[i] != pair[i]);
+    }
+    INFO(kept.size() << " of " << sources.size() << " sources kept");
+    CHECK(kept.size() < sources.size());
+    CHECK(different == 0);
+
+    // In bins of their own box the order of the sums changes: round-off
+    const pointBins ownBins(kept, 1.0);
+    const vectorField d(localPairSum(G, ownBins, keptForces, keptOrigin, x));
+    double errOwn = 0;
+    forAll(x, i)
+    {
+        errOwn = std::max(errOwn, double(mag(d[i] - pair[i])));
+    }
+    CHECK(errOwn < 1e-13*size);
 }
 
 
