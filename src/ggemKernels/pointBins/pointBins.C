@@ -16,29 +16,8 @@ License
 
 Foam::pointBins::pointBins(const UList<point>& points, const scalar binSize)
 :
-    points_(points.size()),
-    index_(points.size()),
-    origin_(Zero),
-    h_(binSize),
-    invH_(1/binSize),
-    nx_(1),
-    ny_(1),
-    nz_(1),
-    start_()
-{
-    if (binSize <= 0)
-    {
-        FatalErrorInFunction
-            << "bin size must be positive, got " << binSize << exit(FatalError);
-    }
-
-    if (points.empty())
-    {
-        start_.setSize(2, 0);
-        return;
-    }
-    sort(points, boundBox(points, false));
-}
+    pointBins(points, binSize, boundBox(points, false))
+{}
 
 
 Foam::pointBins::pointBins
@@ -64,16 +43,12 @@ Foam::pointBins::pointBins
             << "bin size must be positive, got " << binSize << exit(FatalError);
     }
 
-    if (points.empty() || !grid.valid())
+    if (points.empty())
     {
         start_.setSize(2, 0);
-        if (points.size())
-        {
-            sort(points, boundBox(points, false));
-        }
         return;
     }
-    sort(points, grid);
+    sort(points, grid.valid() ? grid : boundBox(points, false));
 }
 
 
