@@ -28,13 +28,30 @@ Foam::labelList Foam::balancedOwners
             << "items shared between " << nRanks << " ranks"
             << abort(FatalError);
     }
+    return balancedOwners(work, scalarList(nRanks, Zero));
+}
+
+
+Foam::labelList Foam::balancedOwners
+(
+    const scalarUList& work,
+    const scalarUList& baseLoad
+)
+{
+    const label nRanks = baseLoad.size();
+    if (nRanks < 1)
+    {
+        FatalErrorInFunction
+            << "items shared between " << nRanks << " ranks"
+            << abort(FatalError);
+    }
 
     // Decreasing work; a stable sort keeps the index order among equals
     labelList order;
     sortedOrder(work, order, UList<scalar>::greater(work));
 
     labelList owner(work.size(), 0);
-    scalarList load(nRanks, Zero);
+    scalarList load(baseLoad);
     labelList count(nRanks, 0);
     for (const label i : order)
     {

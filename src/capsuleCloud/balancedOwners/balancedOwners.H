@@ -18,7 +18,8 @@ Description
     among equal loads, the lowest rank among those (Graham's longest
     processing time first).  The largest load is at most 4/3 of the best
     possible, and the loads differ by at most the largest w_i.  Equal
-    works give item i to rank i mod P.  Deterministic: the ranks that
+    works give item i to rank i mod P.  The ranks may start with loads of
+    their own (work that is not the items'), which the items then level.  Deterministic: the ranks that
     compute it from the same works agree.
 
     Plain function of its arguments: no mesh, no communication.
@@ -41,6 +42,14 @@ namespace Foam
 
 //- The rank (0 to nRanks - 1) of each item of the given work
 labelList balancedOwners(const scalarUList& work, const label nRanks);
+
+//- The same onto ranks that already carry the loads baseLoad (work that
+//  is not the items', one per rank)
+labelList balancedOwners
+(
+    const scalarUList& work,
+    const scalarUList& baseLoad
+);
 
 } // End namespace Foam
 

@@ -455,6 +455,16 @@ void Foam::capsuleCloud::reportTimings(const scalar globalSolveTime)
                 Info<< ' ' << h;
             }
             Info<< " of " << capsules_.size() << endl;
+
+            // Each rank's sources: its points and their ghosts
+            Info<< "Capsules: sources held per rank:";
+            for (const label n : coupling_.sourcesHeld())
+            {
+                Info<< ' ' << n;
+            }
+            Info<< " of " << coupling_.sourcesUndivided()
+                << " (points and images) on a rank that sums every pair"
+                << endl;
         }
     }
     reported_ = timings_;

@@ -40,6 +40,12 @@ Foam::ggemCoupling::ggemCoupling
     sourceForces_(),
     sourceBins_(),
     sourceBounds_(),
+    nPointSources_(0),
+    nPoints_(0),
+    rankBoxes_(),
+    pairTargets_(),
+    sourcesHeld_(),
+    sourcesUndivided_(0),
     shifts_(1, Zero),
     nearSurfaceCorrection_
     (
@@ -81,11 +87,19 @@ Foam::ggemCoupling::ggemCoupling
     movedCapsules_ = 0;
     if (distributed_)
     {
-        Info<< "Capsules: each capsule's own work on one of "
-            << Pstream::nProcs() << " ranks (capsule i on rank i mod "
-            << Pstream::nProcs() << " at first, then shared by the work"
-            << " each took in the last local sum), its membrane forces"
-            << " shared, the membrane velocities summed" << nl;
+        rankBoxes_.setSize(Pstream::nProcs());
+        rankBoxes_[Pstream::myProcNo()] = boundBox(mesh_.points(), false);
+        Pstream::gatherList(rankBoxes_);
+        Pstream::scatterList(rankBoxes_);
+
+        Info<< "Capsules: the local sum's pairs by place (each point's on"
+            << " the rank whose box holds it, each rank's sources its points"
+            << " and their ghosts within the cut-off); each capsule's own"
+            << " work on one of " << Pstream::nProcs() << " ranks (capsule i"
+            << " on rank i mod " << Pstream::nProcs() << " at first, then"
+            << " shared by the work each took in the last local sum), its"
+            << " membrane forces shared, the membrane velocities summed"
+            << nl;
     }
 }
 
@@ -129,6 +143,10 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
     projections_.clear();
     projections_.setSize(capsules.size());
 
+    nPoints_ = pts.size() - fixedPoints_.size();
+    nPointSources_ = nPoints_;
+    sourcesHeld_.clear();
+    sourcesUndivided_ = pts.size();
     if (freeSpace_)
     {
         sourceOrigin_ = identity(pts.size());
@@ -146,6 +164,7 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
         sourceForces_.clear();
         sourceBins_.clear();
         sourceBounds_ = boundBox();
+        pairTargets_.clear();
         shifts_ = List<vector>(1, Zero);
         rhoGlobal_.primitiveFieldRef() = Zero;
         rhoGlobal_.correctBoundaryConditions();
@@ -154,24 +173,65 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
         return;
     }
 
-    // With their periodic images within the cut-off of a target: this
-    // rank's cells and faces, and every membrane point (the local sum's
-    // targets).  An image beyond adds nothing to any sum; all of them,
-    // every point once per period shift, were most of a suspension's heap
-    // on every rank.  The bins are those of all the images (the box of
-    // their union), so that each sum runs in the order it would over all
+    // The points whose pairs this rank sums (distributed: by place)
+    if (distributed_)
+    {
+        pairTargets_.setSize(nPoints_);
+        forAll(pairTargets_, i)
+        {
+            pairTargets_[i] = (pointRank(pts[i]) == Pstream::myProcNo());
+        }
+    }
+    else
+    {
+        pairTargets_.clear();
+    }
+
+    // The points and their periodic images within the cut-off of a target:
+    // this rank's cells and faces, and its targets of the local sum (every
+    // membrane point, or with distributed work the points in its box and
+    // those it takes outside).  A source beyond adds nothing to any of its
+    // sums; all of them, every point once per period shift, were most of a
+    // suspension's heap on every rank.  The bins are those of all the
+    // images (the box of their union), so that each sum runs in the order
+    // it would over all
     const boundBox bb(pts, false);
     shifts_ = lattice_.shifts(bb, kernel_.cutoff());
     const List<vector>& shifts = shifts_;
-    boundBox reach(bb);
-    reach.add(boundBox(mesh_.points(), false));
-    reach.min() -= vector::uniform(kernel_.cutoff());
-    reach.max() += vector::uniform(kernel_.cutoff());
-    // The real points first: the local sum's targets are the first ones
+    const List<boundBox> reach(sourceReach(pts));
+    boundBox undivided(bb);
+    undivided.add(boundBox(mesh_.points(), false));
+    undivided.min() -= vector::uniform(kernel_.cutoff());
+    undivided.max() += vector::uniform(kernel_.cutoff());
+    auto reached = [&reach](const point& y)
+    {
+        for (const boundBox& b : reach)
+        {
+            if (b.contains(y))
+            {
+                return true;
+            }
+        }
+        return false;
+    };
+    // The real points first (the membrane points, then the fixed forces):
+    // the local sum's targets are the first ones
     boundBox grid(bb);
-    DynamicList<point> xs(pts);
-    DynamicList<label> origin(identity(pts.size()));
-    DynamicList<vector> fxs(fs);
+    DynamicList<point> xs(pts.size());
+    DynamicList<label> origin(pts.size());
+    DynamicList<vector> fxs(pts.size());
+    nPointSources_ = 0;
+    sourcesUndivided_ = pts.size();
+    forAll(pts, i)
+    {
+        if (reached(pts[i]))
+        {
+            xs.append(pts[i]);
+            origin.append(i);
+            fxs.append(fs[i]);
+            nPointSources_ += (i < nPoints_);
+        }
+    }
     for (const vector& s : shifts)
     {
         if (magSqr(s) == 0)
@@ -183,13 +243,21 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
         forAll(pts, i)
         {
             const point y(pts[i] + s);
-            if (reach.contains(y))
+            sourcesUndivided_ += undivided.contains(y);
+            if (reached(y))
             {
                 xs.append(y);
                 origin.append(i);
                 fxs.append(fs[i]);
             }
         }
+    }
+    if (distributed_)
+    {
+        sourcesHeld_.setSize(Pstream::nProcs(), Zero);
+        sourcesHeld_[Pstream::myProcNo()] = xs.size();
+        Pstream::listCombineGather(sourcesHeld_, plusEqOp<label>());
+        Pstream::listCombineScatter(sourcesHeld_);
     }
     sources_.transfer(xs);
     sourceOrigin_.transfer(origin);
@@ -226,23 +294,87 @@ Foam::label Foam::ggemCoupling::ownerOf(const label ci) const
 }
 
 
+Foam::label Foam::ggemCoupling::pointRank(const point& x) const
+{
+    forAll(rankBoxes_, r)
+    {
+        if (rankBoxes_[r].contains(x))
+        {
+            return r;
+        }
+    }
+
+    // Outside every box (a membrane across a periodic side, not yet moved
+    // back): the nearest, whose reach then takes the point in
+    label nearest = 0;
+    scalar d2 = GREAT;
+    forAll(rankBoxes_, r)
+    {
+        const boundBox& b = rankBoxes_[r];
+        const vector d(max(max(b.min() - x, x - b.max()), vector::zero));
+        if (magSqr(d) < d2)
+        {
+            d2 = magSqr(d);
+            nearest = r;
+        }
+    }
+    return nearest;
+}
+
+
+Foam::List<Foam::boundBox> Foam::ggemCoupling::sourceReach
+(
+    const UList<point>& pts
+) const
+{
+    const vector rc(vector::uniform(kernel_.cutoff()));
+    DynamicList<boundBox> reach(2);
+    if (!distributed_)
+    {
+        boundBox b(pts, false);
+        b.add(boundBox(mesh_.points(), false));
+        reach.append(boundBox(b.min() - rc, b.max() + rc));
+        return List<boundBox>(std::move(reach));
+    }
+
+    const boundBox& own = rankBoxes_[Pstream::myProcNo()];
+    reach.append(boundBox(own.min() - rc, own.max() + rc));
+    boundBox outside;
+    forAll(pairTargets_, i)
+    {
+        if (pairTargets_[i] && !own.contains(pts[i]))
+        {
+            outside.add(pts[i]);
+        }
+    }
+    if (!outside.empty())
+    {
+        reach.append(boundBox(outside.min() - rc, outside.max() + rc));
+    }
+    return List<boundBox>(std::move(reach));
+}
+
+
 void Foam::ggemCoupling::capsulesChanged()
 {
     owners_.clear();
 }
 
 
-void Foam::ggemCoupling::balanceOwners(const scalarUList& work) const
+void Foam::ggemCoupling::balanceOwners
+(
+    const scalarUList& work,
+    const scalarUList& rankPairs
+) const
 {
     sumOwners_.setSize(work.size());
-    rankWork_.setSize(Pstream::nProcs());
-    rankWork_ = Zero;
+    rankWork_ = rankPairs;
     forAll(work, ci)
     {
         sumOwners_[ci] = ownerOf(ci);
         rankWork_[sumOwners_[ci]] += work[ci];
     }
-    owners_ = balancedOwners(work, Pstream::nProcs());
+    owners_ = balancedOwners(work, rankPairs);
     forAll(owners_, ci)
     {
         movedCapsules_ += (owners_[ci] != sumOwners_[ci]);
@@ -302,10 +434,16 @@ Foam::tmp<Foam::vectorField> Foam::ggemCoupling::localVelocityAtSources
     {
         return tmp<vectorField>(new vectorField(x.size(), Zero));
     }
+    if (x.size() != nPoints_)
+    {
+        FatalErrorInFunction
+            << x.size() << " membrane points against the " << nPoints_
+            << " of the last update" << abort(FatalError);
+    }
     return localPairSum
     (
-        kernel_, *sourceBins_, sourceForces_, sourceOrigin_, x, mine,
-        evaluated
+        kernel_, *sourceBins_, sourceForces_, sourceOrigin_,
+        SubList<point>(sources_, nPointSources_), nPoints_, mine, evaluated
     );
 }
 

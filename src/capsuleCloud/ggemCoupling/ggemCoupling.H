@@ -41,17 +41,24 @@ Description
     GGEM split of the regularised Stokeslet undone, without periodic
     images.
 
-    All processors hold all sources; a membrane point's global velocity
+    All processors hold all membranes; a membrane point's global velocity
     comes from the lowest-numbered processor whose cells hold it.  In
-    parallel each capsule's own work is done by one rank: its membrane
-    forces in step 4 (capsuleCloud, shared with the other ranks) and in
-    step 1 the local sum's pairs from its points, its local operator and
-    its near-surface terms, the membrane velocities summed over the ranks:
-    replicated data, the work divided.  Capsule i is first on rank i mod P;
-    each local sum counts each capsule's work (kernel evaluations, and the
-    closest-point searches and the operator in their measured cost of
-    kernel evaluations) and shares the capsules out anew by it
-    (balancedOwners), the same on every rank.
+    parallel the work is divided, the membrane velocities summed over the
+    ranks:
+    - the local sum's pairs by place: a point's pairs on the lowest rank
+      whose box holds it (the nearest box for a point outside all), and a
+      rank holds as sources only the points and images within the cut-off
+      of its box and of its points outside it: its own and its ghosts,
+      all that its pairs, its cells' forcing and its faces' corrections
+      sum.  A pair is evaluated by the rank of its lower point, which holds
+      the other (localPairSum);
+    - each capsule's own work by one rank: its membrane forces in step 4
+      (capsuleCloud, shared with the other ranks) and in step 1 its local
+      operator and its near-surface terms.  Capsule i is first on rank
+      i mod P; each local sum counts the ranks' pairs and each capsule's
+      work (the closest-point searches and the operator in their measured
+      cost of kernel evaluations) and shares the capsules out anew onto
+      the ranks' pair loads (balancedOwners), the same on every rank.
 
 SourceFiles
     ggemCoupling.C
@@ -111,13 +118,29 @@ class ggemCoupling
         vectorField fixedForces_;
 
         //- Sources: membrane points and fixed point forces, then their
-        //  periodic images within the cut-off of this rank's targets; the
-        //  real source of which each is the image
+        //  periodic images, those within the cut-off of this rank's targets
+        //  (with distributed work the rank's own points and its ghosts);
+        //  the point of which each is the image, the number of membrane
+        //  points at the front and of membrane points in all
         pointField sources_;
         labelList sourceOrigin_;
         vectorField sourceForces_;
         autoPtr<pointBins> sourceBins_;
         boundBox sourceBounds_;
+        label nPointSources_;
+        label nPoints_;
+
+        //- Each rank's box (its mesh points'; distributed work)
+        List<boundBox> rankBoxes_;
+
+        //- The membrane points whose pairs of the local sum this rank
+        //  evaluates (distributed: the points in its box, pointRank)
+        boolList pairTargets_;
+
+        //- The sources held per rank in the last update, and the number a
+        //  rank holds that does not divide the sum (distributed work)
+        labelList sourcesHeld_;
+        label sourcesUndivided_;
 
         //- Periodic shifts of the sources' images (zero among them)
         List<vector> shifts_;
@@ -212,10 +235,24 @@ class ggemCoupling
         //- The rank of capsule ci's own work (distributed)
         label ownerOf(const label ci) const;
 
+        //- The rank whose pairs of the local sum a membrane point takes
+        //  (distributed): the lowest whose box holds it, else the nearest
+        label pointRank(const point& x) const;
+
+        //- The boxes within the cut-off of which the sources are kept: the
+        //  box of all points and the mesh (each rank every target), or
+        //  with distributed work this rank's box and the points it takes
+        //  outside it (pairTargets_), each grown by the cut-off
+        List<boundBox> sourceReach(const UList<point>& pts) const;
+
         //- Each capsule's rank for the next steps from its work in kernel
-        //  evaluations, known to every rank (balancedOwners: the same on
-        //  every rank)
-        void balanceOwners(const scalarUList& work) const;
+        //  evaluations onto the ranks' own pairs' (rankPairs), known to
+        //  every rank (balancedOwners: the same on every rank)
+        void balanceOwners
+        (
+            const scalarUList& work,
+            const scalarUList& rankPairs
+        ) const;
 
         //- The smoothed tangential density J^(-1/2) P S[P J^(1/2) f] of
         //  capsule ci (cached until the next update)
@@ -313,6 +350,20 @@ public:
                 return movedCapsules_;
             }
 
+            //- The sources (points and images) each rank held in the last
+            //  update (distributed work; else empty)
+            const labelList& sourcesHeld() const
+            {
+                return sourcesHeld_;
+            }
+
+            //- The sources a rank holds that evaluates every target (the
+            //  same update without distributed work)
+            label sourcesUndivided() const
+            {
+                return sourcesUndivided_;
+            }
+
             //- The global forcing rho_g at the cell centres
             const volVectorField& globalForcing() const
             {
@@ -348,9 +399,11 @@ public:
 
         // Velocities at arbitrary points
 
-            //- u_l at the membrane points x (the first real sources, in
-            //  their order), by symmetric pairs (localPairSum): half the kernel
-            //  evaluations of the one-sided sum, equal to it to round-off
+            //- u_l at the membrane points x (all of the last update's), by
+            //  symmetric pairs (localPairSum): half the kernel evaluations
+            //  of the one-sided sum, equal to it to round-off; with a mask
+            //  (by point) only the pairs from its points, which the sources
+            //  reach
             tmp<vectorField> localVelocityAtSources
             (
                 const UList<point>& x,

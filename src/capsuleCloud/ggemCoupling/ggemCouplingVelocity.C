@@ -153,8 +153,9 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
     else
     {
         // The membrane points are the first sources (ggemCoupling::update);
-        // in parallel each target's kernel evaluations are counted, the
-        // work by which the capsules are shared between the ranks
+        // in parallel each rank sums the pairs of the points in its box,
+        // and counts their kernel evaluations, its load onto which the
+        // capsules' own work is shared
         if (distributed_)
         {
             evaluated.setSize(x.size(), 0);
@@ -162,7 +163,7 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
         u = localVelocityAtSources
         (
             x,
-            distributed_ ? mine : boolList(),
+            distributed_ ? pairTargets_ : boolList(),
             distributed_ ? &evaluated : nullptr
         );
     }
@@ -187,21 +188,22 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
         }
     }
 
-    // Each owned capsule's work in kernel evaluations: the pairs from its
-    // points, its own-surface operator's, its closest-point searches
+    // This rank's pairs, and each owned capsule's work, in kernel
+    // evaluations: its own-surface operator's, its closest-point searches
     const bool balance = evaluated.size() > 0;
     scalarList work(balance ? capsules.size() : 0, Zero);
+    scalarList rankPairs(balance ? Pstream::nProcs() : 0, Zero);
     if (balance)
     {
-        for (const label ci : mineList)
+        for (const label n : evaluated)
         {
-            const label np = offset[ci + 1] - offset[ci];
-            for (label p = offset[ci]; p < offset[ci + 1]; ++p)
+            rankPairs[Pstream::myProcNo()] += n;
+        }
+        if (localOperator_->correctsOwnSurface())
+        {
+            for (const label ci : mineList)
             {
-                work[ci] += evaluated[p];
-            }
-            if (localOperator_->correctsOwnSurface())
-            {
+                const label np = offset[ci + 1] - offset[ci];
                 work[ci] += ownSurfaceCost*np*np;
             }
         }
@@ -230,7 +232,9 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
     {
         Pstream::listCombineGather(work, plusEqOp<scalar>());
         Pstream::listCombineScatter(work);
-        balanceOwners(work);
+        Pstream::listCombineGather(rankPairs, plusEqOp<scalar>());
+        Pstream::listCombineScatter(rankPairs);
+        balanceOwners(work, rankPairs);
     }
 
     return split(u, offset);

@@ -25,26 +25,47 @@ Foam::tmp<Foam::vectorField> Foam::localPairSum
     labelUList* evaluated
 )
 {
-    const label nTargets = x.size();
-    tmp<vectorField> tu(new vectorField(nTargets, Zero));
+    return localPairSum
+    (
+        G, bins, sourceForces, origin, x, x.size(), mine, evaluated
+    );
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::localPairSum
+(
+    const screenedStokeslet& G,
+    const pointBins& bins,
+    const UList<vector>& sourceForces,
+    const labelUList& origin,
+    const UList<point>& x,
+    const label nPoints,
+    const boolUList& mine,
+    labelUList* evaluated
+)
+{
+    tmp<vectorField> tu(new vectorField(nPoints, Zero));
     vectorField& u = tu.ref();
-    for (label i = 0; i < nTargets; ++i)
+    forAll(x, s)
     {
+        // Point i, at source s: its own images and the fixed forces
+        // one-sided, the pairs from the lower point index
+        const label i = origin[s];
         if (mine.size() && !mine[i])
         {
             continue;
         }
-        const vector& fi = sourceForces[i];
+        const vector& fi = sourceForces[s];
         vector ui(Zero);
         label n = 0;
         bins.forNeighbours
         (
-            x[i],
+            x[s],
             G.cutoff(),
             [&](const label j, const vector& r, const scalar r2)
             {
                 const label k = origin[j];
-                if (k == i || k >= nTargets)
+                if (k == i || k >= nPoints)
                 {
                     ui += G.localVelocity(r, sourceForces[j]);
                     ++n;

@@ -28,6 +28,11 @@ Description
     every image within the cut-off of a target (true of
     periodicLattice::shifts).
 
+    In parallel a rank may hold only some of the points as sources: those
+    within the cut-off of its targets, real or images (its ghosts).  Each
+    pair is then evaluated by the rank of its lower point, which holds the
+    other; the ranks' results sum to the whole.
+
     Plain numerical kernel: no mesh.
 
 SourceFiles
@@ -63,6 +68,25 @@ tmp<vectorField> localPairSum
     const UList<vector>& sourceForces,
     const labelUList& origin,
     const UList<point>& x,
+    const boolUList& mine = boolList(),
+    labelUList* evaluated = nullptr
+);
+
+//- The same over a part of the points: u_l at nPoints points of which the
+//  sources hold some, each with its ghosts.  The first x.size() sources
+//  are real points, source i point origin[i] at x[i]; the result, the mask
+//  and the counts are indexed by point (nPoints); origin >= nPoints marks
+//  a fixed point force, summed one-sided.  A rank whose sources are those
+//  within the cut-off of its targets (mine), binned on the grid of all,
+//  gets bitwise the result of its mask over all the sources
+tmp<vectorField> localPairSum
+(
+    const screenedStokeslet& G,
+    const pointBins& bins,
+    const UList<vector>& sourceForces,
+    const labelUList& origin,
+    const UList<point>& x,
+    const label nPoints,
     const boolUList& mine = boolList(),
     labelUList* evaluated = nullptr
 );

@@ -126,3 +126,50 @@ TEST_CASE("balancedOwners: equal works go round the ranks", "[balance]")
     CHECK(o[1] != o[0]);
     CHECK(o[0] == o[2]);
 }
+
+
+TEST_CASE("balancedOwners: items level ranks that start with loads", "[balance]")
+{
+    // The ranks' own work (the geometric part of the local sum) first:
+    // the items go to the lighter ranks until the loads meet, and the
+    // totals then differ by at most the largest item
+    std::mt19937 gen(5);
+    std::uniform_real_distribution<double> u(1, 4);
+    for (const label P : {2, 3, 7})
+    {
+        scalarList base(P);
+        forAll(base, r)
+        {
+            base[r] = 12*r + u(gen);
+        }
+        // Enough work to fill the gaps (12 r at most 252, the items 375)
+        scalarList w(150);
+        for (scalar& x : w)
+        {
+            x = u(gen);
+        }
+        const labelList owner(balancedOwners(w, base));
+        scalarList L(loads(w, owner, P));
+        forAll(L, r)
+        {
+            L[r] += base[r];
+        }
+        CHECK(maxOf(L) - minOf(L) <= maxOf(w)*(1 + 1e-12));
+        // Without the base loads the split would be another one
+        const scalarList L0(loads(w, balancedOwners(w, P), P));
+        scalar spread0 = -GREAT, lo = GREAT;
+        forAll(L0, r)
+        {
+            spread0 = max(spread0, L0[r] + base[r]);
+            lo = min(lo, L0[r] + base[r]);
+        }
+        CHECK(spread0 - lo > maxOf(w));
+    }
+
+    // A rank loaded beyond all the items' work gets none of them
+    const scalarList w({1, 2, 3});
+    const labelList o(balancedOwners(w, scalarList({100, 0})));
+    CHECK(o == labelList(3, 1));
+    // Zero base loads: the plain split
+    CHECK(balancedOwners(w, scalarList(3, Zero)) == balancedOwners(w, 3));
+}

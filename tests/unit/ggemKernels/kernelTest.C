@@ -357,6 +357,86 @@ TEST_CASE("localPairSum: the symmetric pair sum equals the one-sided sum, images
         errOwn = std::max(errOwn, double(mag(d[i] - pair[i])));
     }
     CHECK(errOwn < 1e-13*size);
+
+    // Two ranks split at x = 2, each holding only the sources within the
+    // cut-off of its half (its points and its ghosts, real or images, the
+    // fixed forces after the points): each rank's part bitwise that of its
+    // mask over all the sources, the parts summing to the whole, and each
+    // rank holding fewer sources than all
+    const boundBox all(sources, false);
+    vectorField parts(nTargets, Zero);
+    for (const label rank : {0, 1})
+    {
+        boundBox half(point(2*rank, 0, 0), point(2*rank + 2, 4, 4));
+        boolList mask(nTargets);
+        forAll(mask, i)
+        {
+            mask[i] = (x[i].x() >= 2) == (rank == 1);
+        }
+        half.min() -= vector::uniform(G.cutoff());
+        half.max() += vector::uniform(G.cutoff());
+        DynamicList<point> held;
+        DynamicList<vector> heldForces;
+        DynamicList<label> heldOrigin;
+        // Points, then fixed forces, then images: the order of all
+        for (const label pass : {0, 1, 2})
+        {
+            forAll(sources, j)
+            {
+                const bool image = j >= nReal;
+                const bool fixed = !image && j >= nTargets;
+                if
+                (
+                    (pass == 0 && !image && !fixed)
+                 || (pass == 1 && fixed)
+                 || (pass == 2 && image)
+                )
+                {
+                    if (half.contains(sources[j]))
+                    {
+                        held.append(sources[j]);
+                        heldForces.append(forces[j]);
+                        heldOrigin.append(origin[j]);
+                    }
+                }
+            }
+        }
+        label nHeldPoints = 0;
+        while (nHeldPoints < held.size() && heldOrigin[nHeldPoints] < nTargets)
+        {
+            ++nHeldPoints;
+        }
+        const pointBins heldBins(held, 1.0, all);
+        const vectorField part
+        (
+            localPairSum
+            (
+                G, heldBins, heldForces, heldOrigin,
+                SubList<point>(held, nHeldPoints), nTargets, mask
+            )
+        );
+        const pointBins allBins(sources, 1.0, all);
+        const vectorField full
+        (
+            localPairSum(G, allBins, forces, origin, x, mask)
+        );
+        label differ = 0;
+        forAll(part, i)
+        {
+            differ += (part[i] != full[i]);
+        }
+        INFO("rank " << rank << ": " << held.size() << " of "
+            << sources.size() << " sources held");
+        CHECK(held.size() < 0.8*sources.size());
+        CHECK(differ == 0);
+        parts += part;
+    }
+    double errRanks = 0;
+    forAll(x, i)
+    {
+        errRanks = std::max(errRanks, double(mag(parts[i] - pair[i])));
+    }
+    CHECK(errRanks < 1e-13*size);
 }
 
 
