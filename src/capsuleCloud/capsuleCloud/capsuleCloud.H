@@ -234,7 +234,9 @@ class capsuleCloud
         //  every rank
         void shareMembraneForces();
 
-        //- Add the imposed and the contact forces to the membranes
+        //- Add the imposed and the contact forces to the membranes this
+        //  rank owns (all, unless the work is distributed), from their
+        //  points and those of the membranes within the contact's reach
         void addExternalForces();
 
         //- The shifts of the membranes' periodic images that can touch
@@ -243,14 +245,16 @@ class capsuleCloud
         List<vector> imageShifts() const;
 
         //- Add the contact forces between the membranes (points x, weights
-        //  w) to F, with the periodic images, on the capsules this rank
-        //  owns; sets their gapCapsule_ (GREAT for the others)
+        //  w) to F, with the periodic images, on the targets; their gaps
+        //  (GREAT for the others)
         void addMembraneContact
         (
             const UList<pointField>& x,
             const UList<scalarField>& w,
-            List<vectorField>& F
-        );
+            const boolUList& targets,
+            List<vectorField>& F,
+            scalarList& gaps
+        ) const;
 
         //- Each capsule's gap to the walls (step 4)
         void computeWallGaps();

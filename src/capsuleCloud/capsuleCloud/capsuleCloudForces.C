@@ -90,23 +90,19 @@ void Foam::capsuleCloud::addMembraneContact
 (
     const UList<pointField>& x,
     const UList<scalarField>& w,
-    List<vectorField>& F
-)
+    const boolUList& targets,
+    List<vectorField>& F,
+    scalarList& gaps
+) const
 {
     const label n = x.size();
-
-    // The forces on this rank's capsules only (all, unless distributed),
-    // from every membrane and image
-    boolList mine(n);
-    forAll(mine, ci)
-    {
-        mine[ci] = coupling_.owns(ci);
-    }
+    gaps.setSize(n);
+    gaps = GREAT;
 
     const List<vector> shifts(imageShifts());
     if (shifts.size() == 1)
     {
-        contact_->addMembraneForces(x, w, F, gapCapsule_, mine);
+        contact_->addMembraneForces(x, w, F, gaps, targets);
         return;
     }
 
@@ -148,15 +144,15 @@ void Foam::capsuleCloud::addMembraneContact
     {
         Fs[k] = (k < n ? F[k] : vectorField(xs[k].size(), Zero));
     }
-    scalarList gaps(xs.size(), GREAT);
+    scalarList imageGaps(xs.size(), GREAT);
     // (the images are sources only)
-    boolList targets(xs.size(), false);
-    SubList<bool>(targets, n) = mine;
-    contact_->addMembraneForces(xs, ws, Fs, gaps, targets);
+    boolList imageTargets(xs.size(), false);
+    SubList<bool>(imageTargets, n) = targets;
+    contact_->addMembraneForces(xs, ws, Fs, imageGaps, imageTargets);
     forAll(F, ci)
     {
         F[ci].transfer(Fs[ci]);
-        gapCapsule_[ci] = gaps[ci];
+        gaps[ci] = imageGaps[ci];
     }
 }
 
@@ -179,15 +175,85 @@ void Foam::capsuleCloud::addExternalForces()
         return;
     }
 
+    // The forces are added on the capsules this rank owns (all, unless the
+    // work is distributed), before they are shared; their contact sees the
+    // membranes within its reach of them, directly or by a periodic image:
+    // this rank's ghost capsules.  The others' points are not kept
+    boolList mine(n);
+    forAll(mine, ci)
+    {
+        mine[ci] = coupling_.owns(ci);
+    }
     List<pointField> x(n);
+    labelList seen;
+    if (contact_->active())
+    {
+        const scalar reach = 2*contact_->range();
+        const List<vector> shifts(imageShifts());
+        List<boundBox> bb(n);
+        DynamicList<label> owned;
+        forAll(capsules_, ci)
+        {
+            pointField xc(capsules_[ci].membrane().points());
+            bb[ci] = boundBox(xc, false);
+            bb[ci].min() -= vector::uniform(reach);
+            bb[ci].max() += vector::uniform(reach);
+            if (mine[ci])
+            {
+                x[ci].transfer(xc);
+                owned.append(ci);
+            }
+        }
+        DynamicList<label> seenList(n);
+        forAll(capsules_, ci)
+        {
+            bool near = mine[ci];
+            for (label si = 0; !near && si < shifts.size(); ++si)
+            {
+                const boundBox image
+                (
+                    bb[ci].min() + shifts[si], bb[ci].max() + shifts[si]
+                );
+                for (const label o : owned)
+                {
+                    if (image.overlaps(bb[o]))
+                    {
+                        near = true;
+                        break;
+                    }
+                }
+            }
+            if (near)
+            {
+                seenList.append(ci);
+                if (!mine[ci])
+                {
+                    x[ci] = capsules_[ci].membrane().points();
+                }
+            }
+        }
+        seen.transfer(seenList);
+    }
+    else
+    {
+        forAll(capsules_, ci)
+        {
+            if (mine[ci])
+            {
+                x[ci] = capsules_[ci].membrane().points();
+            }
+        }
+    }
+
     List<scalarField> w(n);
     List<vectorField> F(n);
-    labelList offset(n + 1, 0);
     forAll(capsules_, ci)
     {
-        const capsuleMembrane& m = capsules_[ci].membrane();
-        const scalarField& wc = m.coarseElements().w;
-        x[ci] = m.points();
+        if (x[ci].empty())
+        {
+            continue;
+        }
+        const scalarField& wc = capsules_[ci].membrane().coarseElements().w;
         w[ci].setSize(wc.size());
         scalar A = 0;
         forAll(w[ci], p)
@@ -195,73 +261,88 @@ void Foam::capsuleCloud::addExternalForces()
             w[ci][p] = wc[p];
             A += wc[p];
         }
-        offset[ci + 1] = offset[ci] + wc.size();
 
         // The imposed force, spread by area
-        F[ci] = (imposed[ci]/A)*w[ci];
+        if (mine[ci])
+        {
+            F[ci] = (imposed[ci]/A)*w[ci];
+        }
     }
 
     if (contact_->active())
     {
-        // Each capsule's contact on the rank that owns it (every rank
-        // holds all the membranes and all the wall faces), summed in one
-        // exchange
+        gapCapsule_ = GREAT;
+        gapWall_ = GREAT;
+
+        // Between membranes: the owned ones and their ghosts
         List<vectorField> Fw(n);
-        forAll(Fw, ci)
         {
-            Fw[ci].setSize(x[ci].size(), Zero);
+            List<pointField> xs(seen.size());
+            List<scalarField> ws(seen.size());
+            List<vectorField> Fs(seen.size());
+            boolList targets(seen.size());
+            forAll(seen, k)
+            {
+                const label ci = seen[k];
+                xs[k].transfer(x[ci]);
+                ws[k] = w[ci];
+                Fs[k].setSize(xs[k].size(), Zero);
+                targets[k] = mine[ci];
+            }
+            scalarList gaps;
+            addMembraneContact(xs, ws, targets, Fs, gaps);
+            forAll(seen, k)
+            {
+                const label ci = seen[k];
+                if (mine[ci])
+                {
+                    x[ci].transfer(xs[k]);
+                    Fw[ci].transfer(Fs[k]);
+                    gapCapsule_[ci] = gaps[k];
+                }
+                else
+                {
+                    w[ci].clear();
+                }
+            }
         }
 
-        // Between membranes
-        addMembraneContact(x, w, Fw);
-
-        // (the points moved by whole periods into the domain, where the
-        // wall faces are; none for the capsules of other ranks)
+        // The walls (the points moved by whole periods into the domain,
+        // where the wall faces are; every rank holds all the faces)
         List<pointField> xw(n);
         forAll(xw, ci)
         {
-            if (!coupling_.owns(ci))
+            if (!mine[ci])
             {
                 continue;
             }
-            if (freeSpace())
+            xw[ci] = freeSpace() ? x[ci] : coupling_.wrapped(x[ci])();
+        }
+        contact_->addWallForces(xw, w, walls_, Fw, gapWall_);
+        forAll(F, ci)
+        {
+            if (mine[ci])
             {
-                xw[ci] = x[ci];
-            }
-            else
-            {
-                xw[ci] = coupling_.wrapped(x[ci]);
+                F[ci] += Fw[ci];
             }
         }
-        // The walls
-        contact_->addWallForces(xw, w, walls_, Fw, gapWall_);
+
+        // Each capsule's gaps from its owner
         if (coupling_.distributed())
         {
-            vectorField all(offset.last());
-            forAll(Fw, ci)
-            {
-                SubList<vector>(all, Fw[ci].size(), offset[ci]) = Fw[ci];
-            }
-            Pstream::listCombineGather(all, plusEqOp<vector>());
-            Pstream::listCombineScatter(all);
-            forAll(Fw, ci)
-            {
-                Fw[ci] = SubList<vector>(all, Fw[ci].size(), offset[ci]);
-            }
             Pstream::listCombineGather(gapWall_, minEqOp<scalar>());
             Pstream::listCombineScatter(gapWall_);
             Pstream::listCombineGather(gapCapsule_, minEqOp<scalar>());
             Pstream::listCombineScatter(gapCapsule_);
         }
-        forAll(F, ci)
-        {
-            F[ci] += Fw[ci];
-        }
     }
 
     forAll(capsules_, ci)
     {
-        capsules_[ci].membrane().addPointForces(F[ci]);
+        if (mine[ci])
+        {
+            capsules_[ci].membrane().addPointForces(F[ci]);
+        }
     }
 }
 
@@ -342,19 +423,12 @@ void Foam::capsuleCloud::shareMembraneForces()
 void Foam::capsuleCloud::computeForces()
 {
     clockValue clock(true);
-    forAll(capsules_, ci)
-    {
-        if (coupling_.owns(ci))
-        {
-            capsules_[ci].membrane().computeForces();
-        }
-    }
+
+    // The reference state is the owner's alone: a rank drops those of the
+    // capsules that moved to another before it builds those that came to it
+    // (a rank that needs one later, the master's output, rebuilds it)
     if (coupling_.distributed())
     {
-        shareMembraneForces();
-
-        // The reference state is the owner's alone: another rank that
-        // needs it (a moved owner, the master's output) rebuilds it
         forAll(capsules_, ci)
         {
             if (!coupling_.owns(ci))
@@ -362,6 +436,20 @@ void Foam::capsuleCloud::computeForces()
                 capsules_[ci].membrane().releaseReference();
             }
         }
+    }
+    forAll(capsules_, ci)
+    {
+        if (coupling_.owns(ci))
+        {
+            capsules_[ci].membrane().computeForces();
+        }
+    }
+
+    // The imposed and contact forces on the owners, shared with the rest
+    addExternalForces();
+    if (coupling_.distributed())
+    {
+        shareMembraneForces();
     }
     for (const capsule& c : capsules_)
     {
@@ -374,7 +462,6 @@ void Foam::capsuleCloud::computeForces()
                 << exit(FatalError);
         }
     }
-    addExternalForces();
     timings_.membrane += stepTimings::lap(clock);
     computeWallGaps();
     timings_.checks += stepTimings::lap(clock);

@@ -14,7 +14,7 @@ License
 #include "screenedForcing.H"
 #include "calculatedFvPatchFields.H"
 #include "localPairSum.H"
-#include "balancedOwners.H"
+#include "levelledOwners.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -374,7 +374,17 @@ void Foam::ggemCoupling::balanceOwners
         sumOwners_[ci] = ownerOf(ci);
         rankWork_[sumOwners_[ci]] += work[ci];
     }
-    owners_ = balancedOwners(work, rankPairs);
+    // Each capsule on the rank whose box holds its centre, the loads then
+    // levelled by the capsules nearest the lighter ranks
+    labelList preferred(work.size());
+    forAll(preferred, ci)
+    {
+        preferred[ci] = pointRank(capsuleCentres_[ci]);
+    }
+    owners_ = levelledOwners
+    (
+        preferred, work, capsuleCentres_, rankBoxes_, rankPairs
+    );
     forAll(owners_, ci)
     {
         movedCapsules_ += (owners_[ci] != sumOwners_[ci]);

@@ -52,13 +52,16 @@ Description
       all that its pairs, its cells' forcing and its faces' corrections
       sum.  A pair is evaluated by the rank of its lower point, which holds
       the other (localPairSum);
-    - each capsule's own work by one rank: its membrane forces in step 4
-      (capsuleCloud, shared with the other ranks) and in step 1 its local
-      operator and its near-surface terms.  Capsule i is first on rank
-      i mod P; each local sum counts the ranks' pairs and each capsule's
-      work (the closest-point searches and the operator in their measured
-      cost of kernel evaluations) and shares the capsules out anew onto
-      the ranks' pair loads (balancedOwners), the same on every rank.
+    - each capsule's own work by one rank: its membrane, imposed and
+      contact forces in step 4 (capsuleCloud, shared with the other ranks;
+      the contact from the membranes within its reach, the rank's ghost
+      capsules) and in step 1 its local operator and its near-surface
+      terms.  Capsule i is first on rank i mod P; each local sum counts the
+      ranks' pairs and each capsule's work (the closest-point searches and
+      the operator in their measured cost of kernel evaluations), and the
+      capsules go to the rank whose box holds their centre, those nearest
+      a lighter rank moved to it until the loads meet (levelledOwners, the
+      same on every rank).
 
 SourceFiles
     ggemCoupling.C
@@ -245,9 +248,10 @@ class ggemCoupling
         //  outside it (pairTargets_), each grown by the cut-off
         List<boundBox> sourceReach(const UList<point>& pts) const;
 
-        //- Each capsule's rank for the next steps from its work in kernel
-        //  evaluations onto the ranks' own pairs' (rankPairs), known to
-        //  every rank (balancedOwners: the same on every rank)
+        //- Each capsule's rank for the next steps: by its centre's place,
+        //  levelled by its work in kernel evaluations onto the ranks' own
+        //  pairs' (rankPairs), known to every rank (levelledOwners: the
+        //  same on every rank)
         void balanceOwners
         (
             const scalarUList& work,
