@@ -116,9 +116,10 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
 
     clockValue clock(true);
 
-    // The capsules whose own work is this rank's, and their points
+    // The capsules whose own work is this rank's (and in free space, where
+    // the direct sum is divided by capsule, their points)
     DynamicList<label> mineList;
-    boolList mine(x.size(), false);
+    boolList mine(freeSpace_ ? x.size() : 0, false);
     labelList owner(x.size());
     forAll(capsules, ci)
     {
@@ -127,7 +128,10 @@ Foam::PtrList<Foam::vectorField> Foam::ggemCoupling::localMembraneVelocities
         if (owns(ci))
         {
             mineList.append(ci);
-            SubList<bool>(mine, np, offset[ci]) = true;
+            if (freeSpace_)
+            {
+                SubList<bool>(mine, np, offset[ci]) = true;
+            }
         }
     }
 
