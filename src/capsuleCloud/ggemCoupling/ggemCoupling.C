@@ -97,9 +97,9 @@ Foam::ggemCoupling::ggemCoupling
             << " and their ghosts within the cut-off); each capsule's own"
             << " work on one of " << Pstream::nProcs() << " ranks (capsule i"
             << " on rank i mod " << Pstream::nProcs() << " at first, then"
-            << " shared by the work each took in the last local sum), its"
-            << " membrane forces shared, the membrane velocities summed"
-            << nl;
+            << " on the rank of its centre, levelled by the work of the last"
+            << " local sum), its forces shared, the membrane velocities"
+            << " summed" << nl;
     }
 }
 
