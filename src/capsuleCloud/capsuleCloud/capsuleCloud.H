@@ -260,7 +260,8 @@ class capsuleCloud
         void computeWallGaps();
 
         //- The per-capsule lists after capsules left or entered
-        void capsulesChanged();
+        //  (previous: each capsule's index before, -1 for a new one)
+        void capsulesChanged(const labelUList& previous);
 
 
 public:

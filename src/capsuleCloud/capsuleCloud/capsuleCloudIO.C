@@ -69,6 +69,7 @@ bool Foam::capsuleCloud::readState()
     {
         const label n = state.getOrDefault<label>("released", 0);
         release_->setReleased(n);
+        const label before = capsules_.size();
         for (label k = 0; k < n; ++k)
         {
             const word name(capsuleRelease::capsuleName(k));
@@ -77,7 +78,9 @@ bool Foam::capsuleCloud::readState()
                 capsules_.append(release_->newCapsule(name, Zero).ptr());
             }
         }
-        capsulesChanged();
+        labelList previous(capsules_.size(), -1);
+        SubList<label>(previous, before) = identity(before);
+        capsulesChanged(previous);
     }
 
     // The capsules that had left before this time
@@ -85,6 +88,7 @@ bool Foam::capsuleCloud::readState()
     if (gone.size())
     {
         PtrList<capsule> kept(capsules_.size());
+        labelList previous(capsules_.size());
         label k = 0;
         forAll(capsules_, ci)
         {
@@ -94,12 +98,14 @@ bool Foam::capsuleCloud::readState()
             }
             else
             {
+                previous[k] = ci;
                 kept.set(k++, capsules_.release(ci));
             }
         }
         kept.setSize(k);
+        previous.setSize(k);
         capsules_.transfer(kept);
-        capsulesChanged();
+        capsulesChanged(previous);
     }
 
     for (capsule& c : capsules_)

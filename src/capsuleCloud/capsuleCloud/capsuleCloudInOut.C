@@ -25,12 +25,12 @@ Description
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::capsuleCloud::capsulesChanged()
+void Foam::capsuleCloud::capsulesChanged(const labelUList& previous)
 {
     gapCapsule_.setSize(capsules_.size(), GREAT);
     gapWall_.setSize(capsules_.size(), GREAT);
     localVelocity_.clear();
-    coupling_.capsulesChanged();
+    coupling_.capsulesChanged(previous);
 }
 
 
@@ -124,11 +124,13 @@ Foam::label Foam::capsuleCloud::removeLeaving()
 
     label nRemoved = 0;
     PtrList<capsule> kept(capsules_.size());
+    labelList previous(capsules_.size());
     label k = 0;
     forAll(capsules_, ci)
     {
         if (!leaving[ci])
         {
+            previous[k] = ci;
             kept.set(k++, capsules_.release(ci));
             continue;
         }
@@ -152,8 +154,9 @@ Foam::label Foam::capsuleCloud::removeLeaving()
         ++nRemoved;
     }
     kept.setSize(k);
+    previous.setSize(k);
     capsules_.transfer(kept);
-    capsulesChanged();
+    capsulesChanged(previous);
     return nRemoved;
 }
 
@@ -164,11 +167,15 @@ Foam::label Foam::capsuleCloud::releaseEntering()
     {
         return 0;
     }
+    const label before = capsules_.size();
     const label added =
         release_->release(mesh_.time().value(), capsules_, imageShifts());
     if (added)
     {
-        capsulesChanged();
+        // (appended after the others)
+        labelList previous(capsules_.size(), -1);
+        SubList<label>(previous, before) = identity(before);
+        capsulesChanged(previous);
     }
     return added;
 }

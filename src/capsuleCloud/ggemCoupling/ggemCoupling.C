@@ -355,9 +355,18 @@ Foam::List<Foam::boundBox> Foam::ggemCoupling::sourceReach
 }
 
 
-void Foam::ggemCoupling::capsulesChanged()
+void Foam::ggemCoupling::capsulesChanged(const labelUList& previous)
 {
-    owners_.clear();
+    // The capsules that stay keep their ranks (a reset to i mod P moved
+    // most of a device's capsules, and gave the next local sum scattered,
+    // unlevelled owners, at every release and removal)
+    labelList owners(previous.size());
+    forAll(owners, ci)
+    {
+        owners[ci] =
+            previous[ci] >= 0 ? ownerOf(previous[ci]) : ci % Pstream::nProcs();
+    }
+    owners_.transfer(owners);
 }
 
 

@@ -322,9 +322,10 @@ public:
             //- Whether this rank does capsule ci's own work
             bool owns(const label ci) const;
 
-            //- Capsules left or entered: their ranks anew (i mod P) until
-            //  the next local sum measures their work
-            void capsulesChanged();
+            //- Capsules left or entered (previous: each capsule's index
+            //  before, -1 for a new one): those that stay keep their ranks,
+            //  a new one goes to rank i mod P until the next local sum
+            void capsulesChanged(const labelUList& previous);
 
             //- The ranks that did the capsules' last local sum (parallel
             //  with distributed work; else empty): a restart that takes
