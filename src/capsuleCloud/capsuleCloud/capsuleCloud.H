@@ -263,6 +263,12 @@ class capsuleCloud
         //  (previous: each capsule's index before, -1 for a new one)
         void capsulesChanged(const labelUList& previous);
 
+        //- Keep only the capsules with keep, in their order
+        void keepCapsules(const boolUList& keep);
+
+        //- Capsules appended after the first 'before'
+        void capsulesAppended(const label before);
+
 
 public:
 

@@ -189,47 +189,57 @@ void Foam::capsuleCloud::addExternalForces()
     if (contact_->active())
     {
         const scalar reach = 2*contact_->range();
-        const List<vector> shifts(imageShifts());
-        List<boundBox> bb(n);
-        DynamicList<label> owned;
+        auto grownBox = [reach](const pointField& xc)
+        {
+            boundBox b(xc, false);
+            b.min() -= vector::uniform(reach);
+            b.max() += vector::uniform(reach);
+            return b;
+        };
+
+        // The owned membranes first, then every other one's points (each
+        // synthesised once) kept where it or an image nears an owned one
+        DynamicList<boundBox> owned;
         forAll(capsules_, ci)
         {
-            pointField xc(capsules_[ci].membrane().points());
-            bb[ci] = boundBox(xc, false);
-            bb[ci].min() -= vector::uniform(reach);
-            bb[ci].max() += vector::uniform(reach);
             if (mine[ci])
             {
-                x[ci].transfer(xc);
-                owned.append(ci);
+                x[ci] = capsules_[ci].membrane().points();
+                owned.append(grownBox(x[ci]));
             }
         }
+        const List<vector> shifts(imageShifts());
         DynamicList<label> seenList(n);
         forAll(capsules_, ci)
         {
             bool near = mine[ci];
-            for (label si = 0; !near && si < shifts.size(); ++si)
+            if (!near)
             {
-                const boundBox image
-                (
-                    bb[ci].min() + shifts[si], bb[ci].max() + shifts[si]
-                );
-                for (const label o : owned)
+                pointField xc(capsules_[ci].membrane().points());
+                const boundBox bb(grownBox(xc));
+                for (label si = 0; !near && si < shifts.size(); ++si)
                 {
-                    if (image.overlaps(bb[o]))
+                    const boundBox image
+                    (
+                        bb.min() + shifts[si], bb.max() + shifts[si]
+                    );
+                    for (const boundBox& o : owned)
                     {
-                        near = true;
-                        break;
+                        if (image.overlaps(o))
+                        {
+                            near = true;
+                            break;
+                        }
                     }
+                }
+                if (near)
+                {
+                    x[ci].transfer(xc);
                 }
             }
             if (near)
             {
                 seenList.append(ci);
-                if (!mine[ci])
-                {
-                    x[ci] = capsules_[ci].membrane().points();
-                }
             }
         }
         seen.transfer(seenList);

@@ -78,34 +78,23 @@ bool Foam::capsuleCloud::readState()
                 capsules_.append(release_->newCapsule(name, Zero).ptr());
             }
         }
-        labelList previous(capsules_.size(), -1);
-        SubList<label>(previous, before) = identity(before);
-        capsulesChanged(previous);
+        capsulesAppended(before);
     }
 
     // The capsules that had left before this time
     const wordList gone(state.getOrDefault<wordList>("removed", wordList()));
     if (gone.size())
     {
-        PtrList<capsule> kept(capsules_.size());
-        labelList previous(capsules_.size());
-        label k = 0;
+        boolList keep(capsules_.size(), true);
         forAll(capsules_, ci)
         {
             if (gone.found(capsules_[ci].name()))
             {
                 removed_.append(capsules_[ci].name());
-            }
-            else
-            {
-                previous[k] = ci;
-                kept.set(k++, capsules_.release(ci));
+                keep[ci] = false;
             }
         }
-        kept.setSize(k);
-        previous.setSize(k);
-        capsules_.transfer(kept);
-        capsulesChanged(previous);
+        keepCapsules(keep);
     }
 
     for (capsule& c : capsules_)

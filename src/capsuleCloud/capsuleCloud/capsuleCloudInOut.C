@@ -34,6 +34,34 @@ void Foam::capsuleCloud::capsulesChanged(const labelUList& previous)
 }
 
 
+void Foam::capsuleCloud::keepCapsules(const boolUList& keep)
+{
+    PtrList<capsule> kept(capsules_.size());
+    labelList previous(capsules_.size());
+    label k = 0;
+    forAll(capsules_, ci)
+    {
+        if (keep[ci])
+        {
+            previous[k] = ci;
+            kept.set(k++, capsules_.release(ci));
+        }
+    }
+    kept.setSize(k);
+    previous.setSize(k);
+    capsules_.transfer(kept);
+    capsulesChanged(previous);
+}
+
+
+void Foam::capsuleCloud::capsulesAppended(const label before)
+{
+    labelList previous(capsules_.size(), -1);
+    SubList<label>(previous, before) = identity(before);
+    capsulesChanged(previous);
+}
+
+
 Foam::label Foam::capsuleCloud::index(const capsule& c) const
 {
     forAll(capsules_, i)
@@ -123,17 +151,14 @@ Foam::label Foam::capsuleCloud::removeLeaving()
     }
 
     label nRemoved = 0;
-    PtrList<capsule> kept(capsules_.size());
-    labelList previous(capsules_.size());
-    label k = 0;
+    boolList keep(capsules_.size(), true);
     forAll(capsules_, ci)
     {
         if (!leaving[ci])
         {
-            previous[k] = ci;
-            kept.set(k++, capsules_.release(ci));
             continue;
         }
+        keep[ci] = false;
         const capsule& c = capsules_[ci];
         Info<< "Capsules: " << c.name() << " left through an outlet at time "
             << mesh_.time().timeName() << " (centre "
@@ -153,10 +178,7 @@ Foam::label Foam::capsuleCloud::removeLeaving()
         removed_.append(c.name());
         ++nRemoved;
     }
-    kept.setSize(k);
-    previous.setSize(k);
-    capsules_.transfer(kept);
-    capsulesChanged(previous);
+    keepCapsules(keep);
     return nRemoved;
 }
 
@@ -172,10 +194,7 @@ Foam::label Foam::capsuleCloud::releaseEntering()
         release_->release(mesh_.time().value(), capsules_, imageShifts());
     if (added)
     {
-        // (appended after the others)
-        labelList previous(capsules_.size(), -1);
-        SubList<label>(previous, before) = identity(before);
-        capsulesChanged(previous);
+        capsulesAppended(before);
     }
     return added;
 }

@@ -199,10 +199,8 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
     shifts_ = lattice_.shifts(bb, kernel_.cutoff());
     const List<vector>& shifts = shifts_;
     const List<boundBox> reach(sourceReach(pts));
-    boundBox undivided(bb);
-    undivided.add(boundBox(mesh_.points(), false));
-    undivided.min() -= vector::uniform(kernel_.cutoff());
-    undivided.max() += vector::uniform(kernel_.cutoff());
+    // (the count a rank that sums every pair would hold, for the log)
+    const boundBox undivided(everyTargetReach(pts));
     auto reached = [&reach](const point& y)
     {
         for (const boundBox& b : reach)
@@ -243,7 +241,10 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
         forAll(pts, i)
         {
             const point y(pts[i] + s);
-            sourcesUndivided_ += undivided.contains(y);
+            if (distributed_)
+            {
+                sourcesUndivided_ += undivided.contains(y);
+            }
             if (reached(y))
             {
                 xs.append(y);
@@ -252,7 +253,11 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
             }
         }
     }
-    if (distributed_)
+    if (!distributed_)
+    {
+        sourcesUndivided_ = xs.size();
+    }
+    else
     {
         sourcesHeld_.setSize(Pstream::nProcs(), Zero);
         sourcesHeld_[Pstream::myProcNo()] = xs.size();
@@ -322,20 +327,30 @@ Foam::label Foam::ggemCoupling::pointRank(const point& x) const
 }
 
 
-Foam::List<Foam::boundBox> Foam::ggemCoupling::sourceReach
+Foam::boundBox Foam::ggemCoupling::everyTargetReach
 (
     const UList<point>& pts
 ) const
 {
     const vector rc(vector::uniform(kernel_.cutoff()));
-    DynamicList<boundBox> reach(2);
+    boundBox b(pts, false);
+    b.add(boundBox(mesh_.points(), false));
+    return boundBox(b.min() - rc, b.max() + rc);
+}
+
+
+Foam::List<Foam::boundBox> Foam::ggemCoupling::sourceReach
+(
+    const UList<point>& pts
+) const
+{
     if (!distributed_)
     {
-        boundBox b(pts, false);
-        b.add(boundBox(mesh_.points(), false));
-        reach.append(boundBox(b.min() - rc, b.max() + rc));
-        return List<boundBox>(std::move(reach));
+        return List<boundBox>(1, everyTargetReach(pts));
     }
+
+    const vector rc(vector::uniform(kernel_.cutoff()));
+    DynamicList<boundBox> reach(2);
 
     const boundBox& own = rankBoxes_[Pstream::myProcNo()];
     reach.append(boundBox(own.min() - rc, own.max() + rc));

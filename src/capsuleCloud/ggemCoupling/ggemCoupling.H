@@ -242,6 +242,10 @@ class ggemCoupling
         //  (distributed): the lowest whose box holds it, else the nearest
         label pointRank(const point& x) const;
 
+        //- The box of all the points and this rank's mesh, grown by the
+        //  cut-off: the sources of a rank that sums every target
+        boundBox everyTargetReach(const UList<point>& pts) const;
+
         //- The boxes within the cut-off of which the sources are kept: the
         //  box of all points and the mesh (each rank every target), or
         //  with distributed work this rank's box and the points it takes
