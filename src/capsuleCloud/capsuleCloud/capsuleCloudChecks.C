@@ -375,9 +375,12 @@ Foam::string Foam::capsuleCloud::findInstability() const
                         if (!gi)
                         {
                             gi.reset
-                (
-                    new surfaceGeometry(capsules_[i].membrane().geometry())
-                );
+                            (
+                                new surfaceGeometry
+                                (
+                                    capsules_[i].membrane().geometry()
+                                )
+                            );
                         }
                         if (inside(*gi, p))
                         {
