@@ -13,6 +13,7 @@
 #include "surfaceGeometry.H"
 #include "mathematicalConstants.H"
 #include "pointField.H"
+#include "restartedGMRES.H"
 
 #include <functional>
 #include <iomanip>
@@ -355,3 +356,245 @@ TEST_CASE("local operators: the density filter keeps the resolved modes and the 
 
 
 // ************************************************************************* //
+
+
+TEST_CASE("local operators: a rigid oblate spheroid in shear turns at "
+          "Jeffery's rate", "[kernels][localOperator]")
+{
+    // The force- and torque-free rigid spheroid in u = (y, 0, 0), eta = 1:
+    // S[f] = U + Omega ^ x - u(x), int f dA = 0, int x ^ f dA = 0, f of
+    // degree < N, the velocity equation projected on the same degrees
+    // (the grid of 2 N^2 points has more values than f coefficients), by
+    // GMRES with each operator's single layer.  Jeffery (1922): an
+    // axisymmetric body of aspect ratio r (axis/equatorial) with its axis in
+    // the shear plane at phi to the flow turns at dphi/dt = -1/2 + B/2
+    // cos 2 phi, B = (r^2 - 1)/(r^2 + 1): -0.8 along the flow, -0.2 across
+    // it, period 4 pi/sqrt(1 - B^2) = 2 pi (r + 1/r); with its axis along
+    // the vorticity it spins at -1/2.  The oblate capsule of redCellShear
+    // -oblate: r = 1/2, equal-volume radius 1.
+    const double r = 0.5, R = std::cbrt(1/r), B = (r*r - 1)/(r*r + 1);
+    const double jeffery = 4*pi/std::sqrt(1 - B*B);
+
+    struct variant
+    {
+        word op;
+        bool filtered;      // the coupling's smoothing of the tangential
+                            // density (ggemCoupling), as in the runs
+    };
+    const std::vector<variant> all
+    {
+        {"regularisedSum", false},
+        {"correctedRegularisedSum", false},
+        {"extrapolatedRegularisedSum", false},
+        {"extrapolatedRegularisedSum", true}
+    };
+
+    // Omega_z of each variant with the axis along x, y, z
+    auto rotation = [&](const int N, const double xi,
+                        const std::vector<variant>& vs)
+    {
+        const screenedStokeslet G(1, 0.5, xi, 4);
+        const sphericalHarmonicTransform sht(N);
+        const int nc = 3*N*N;
+        std::vector<vector> omega(vs.size());
+
+        for (int axis = 0; axis < 3; ++axis)
+        {
+            vector semi(R, R, R);
+            semi[axis] = r*R;
+            const surfaceSample S = ellipsoid(N, semi);
+            const label np = S.x.size();
+            pointField x(np);
+            vectorField nrm(np);
+            scalarField J(np);
+            double area = 0;
+            for (label p = 0; p < np; ++p)
+            {
+                x[p] = S.x[p];
+                nrm[p] = S.n[p];
+                J[p] = S.w[p]
+                   /(sht.latitudeWeights()[p/sht.nLon()]*2*pi/sht.nLon());
+                area += S.w[p];
+            }
+
+            // The regularised sum's matrix (point forces to velocities),
+            // shared by the variants
+            const size_t n3 = 3*np;
+            std::vector<double> M(n3*n3);
+            for (label i = 0; i < np; ++i)
+            {
+                for (label j = 0; j < np; ++j)
+                {
+                    for (int c = 0; c < 3; ++c)
+                    {
+                        vector e(Zero);
+                        e[c] = 1;
+                        const vector g = G.regularisedVelocity(x[i] - x[j], e);
+                        for (int a = 0; a < 3; ++a)
+                        {
+                            M[(3*i + a)*n3 + 3*j + c] = g[a];
+                        }
+                    }
+                }
+            }
+
+            auto toGrid = [&](const double* c, vectorField& f)
+            {
+                std::vector<double> g(3*np);
+                sht.synthesise(c, g.data(), 3);
+                for (label p = 0; p < np; ++p)
+                {
+                    f[p] = vector(g[p], g[np + p], g[2*np + p]);
+                }
+            };
+            auto toCoeffs = [&](const vectorField& f, double* c)
+            {
+                std::vector<double> g(3*np);
+                for (label p = 0; p < np; ++p)
+                {
+                    for (int k = 0; k < 3; ++k)
+                    {
+                        g[k*np + p] = f[p][k];
+                    }
+                }
+                sht.analyse(g.data(), c, 3);
+            };
+
+            vectorField uInf(np, Zero);
+            for (label p = 0; p < np; ++p)
+            {
+                uInf[p].x() = x[p].y();
+            }
+            std::vector<double> b(nc + 6, 0);
+            toCoeffs(uInf, b.data());
+
+            for (size_t k = 0; k < vs.size(); ++k)
+            {
+                const variant& v = vs[k];
+                dictionary d;
+                d.add("localOperator", v.op);
+                if (!v.filtered)
+                {
+                    d.add("correctionCutoff", 1e6);
+                }
+                const autoPtr<localOperator> L(localOperator::New(d, G));
+                const std::vector<double> phi =
+                    L->densityFilter(N, std::sqrt(area/(4*pi)));
+
+                const restartedGMRES::operatorType A =
+                    [&](const std::vector<double>& X, std::vector<double>& Y)
+                {
+                    vectorField f(np), F(np), u(np), fd(np);
+                    toGrid(X.data(), f);
+                    for (label p = 0; p < np; ++p)
+                    {
+                        F[p] = f[p]*S.w[p];
+                    }
+                    const double* Fp = &F[0].x();
+                    for (size_t i = 0; i < n3; ++i)
+                    {
+                        const double* m = &M[i*n3];
+                        double s = 0;
+                        for (size_t j = 0; j < n3; ++j)
+                        {
+                            s += m[j]*Fp[j];
+                        }
+                        u[i/3][i % 3] = s;
+                    }
+                    fd = f;
+                    if (v.filtered)
+                    {
+                        vectorField t(np);
+                        for (label p = 0; p < np; ++p)
+                        {
+                            t[p] = std::sqrt(J[p])
+                               *(f[p] - (f[p] & nrm[p])*nrm[p]);
+                        }
+                        std::vector<double> c(nc);
+                        toCoeffs(t, c.data());
+                        sphericalHarmonicTransform::filter(c.data(), N, phi, 3);
+                        toGrid(c.data(), fd);
+                        for (label p = 0; p < np; ++p)
+                        {
+                            fd[p] /= std::sqrt(J[p]);
+                        }
+                    }
+                    L->correctOwnSurface(x, nrm, F, fd, u);
+
+                    const vector U(X[nc], X[nc + 1], X[nc + 2]);
+                    const vector W(X[nc + 3], X[nc + 4], X[nc + 5]);
+                    vectorField res(np);
+                    vector Ft(Zero), T(Zero);
+                    for (label p = 0; p < np; ++p)
+                    {
+                        res[p] = -u[p] + U + (W ^ x[p]);
+                        Ft += F[p];
+                        T += x[p] ^ F[p];
+                    }
+                    Y.assign(nc + 6, 0);
+                    toCoeffs(res, Y.data());
+                    for (int c = 0; c < 3; ++c)
+                    {
+                        Y[nc + c] = Ft[c];
+                        Y[nc + 3 + c] = T[c];
+                    }
+                };
+
+                std::vector<double> X(nc + 6, 0);
+                const restartedGMRES gmres(1e-10, 600, 200);
+                const restartedGMRES::result res = gmres.solve(A, b, X);
+                INFO("N " << N << " xi " << xi << " " << v.op << " axis "
+                     << axis << ": " << res.iterations << " iterations, "
+                     << "residual " << res.residual);
+                CHECK(res.converged);
+                omega[k][axis] = X[nc + 5];
+            }
+        }
+        return omega;
+    };
+
+    std::cout << "\nRigid oblate spheroid, r = 1/2, in shear: Omega_z with "
+              << "its axis along x, y, z (Jeffery: " << -0.5 + B/2 << ", "
+              << -0.5 - B/2 << ", -0.5), the period's deviation from "
+              << "Jeffery's\n" << std::setw(4) << "N" << std::setw(6) << "xi"
+              << std::setw(28) << "operator" << std::setw(10) << "filtered"
+              << std::setw(12) << "axis x" << std::setw(12) << "axis y"
+              << std::setw(12) << "axis z" << std::setw(12) << "period"
+              << "\n";
+    // The period 4 pi/sqrt(1 - B^2) of the B from the axis along x and y
+    auto periodErrors = [&](const int N, const double xi,
+                            const std::vector<variant>& vs)
+    {
+        const std::vector<vector> omega = rotation(N, xi, vs);
+        std::vector<double> e;
+        for (size_t k = 0; k < vs.size(); ++k)
+        {
+            const double Bn = omega[k][0] - omega[k][1];
+            e.push_back(4*pi/std::sqrt(1 - Bn*Bn)/jeffery - 1);
+            std::cout << std::setw(4) << N << std::setw(6) << xi
+                      << std::setw(28) << vs[k].op << std::setw(10)
+                      << (vs[k].filtered ? "yes" : "no")
+                      << std::setprecision(6) << std::setw(12) << omega[k][0]
+                      << std::setw(12) << omega[k][1] << std::setw(12)
+                      << omega[k][2] << std::setprecision(3) << std::setw(11)
+                      << 100*e.back() << "%\n" << std::flush;
+            CHECK(std::abs(omega[k][2] + 0.5) < 1e-3);
+        }
+        return e;
+    };
+
+    const std::vector<double> e16 = periodErrors(16, 4, all);
+    const std::vector<double> e24 =
+        periodErrors(24, 6, std::vector<variant>(all.begin() + 2, all.end()));
+    const double e24f = e24[1];
+
+    // Each order of the operator brings the period closer (N 16, xi 4:
+    // +0.45%, +0.06%, +0.03%); the density filter of the runs adds 0.15%;
+    // with N and xi together the extrapolated operator converges
+    CHECK(std::abs(e16[1]) < 0.3*std::abs(e16[0]));
+    CHECK(std::abs(e16[2]) < std::abs(e16[1]));
+    CHECK(std::abs(e16[2]) < 5e-4);
+    CHECK(std::abs(e16[3]) < 3e-3);
+    CHECK(std::abs(e24[0]) < std::abs(e16[2]));
+    CHECK(std::abs(e24f) < std::abs(e16[3]));
+}
