@@ -35,7 +35,11 @@ Description
     with the tension tau of eq. (9), the bending moment
     \f$M^\alpha_\beta = -E_B(b^\alpha_\beta - B^\alpha_\beta)\f$ about the
     reference curvature B and the transverse shear
-    \f$Q^\beta = M^{\alpha\beta}_{|\alpha}\f$ of eq. (10).  Surface
+    \f$Q^\beta = M^{\alpha\beta}_{|\alpha}\f$ of eq. (10).  The balance
+    of moments about the normal adds to tau the antisymmetric part
+    \f$-\mathrm{skew}(\mathbf{M}\cdot\mathbf{b})\f$, zero on a sphere's
+    reference, without which the load of any other reference shape carries
+    a net torque (2e-3 of its magnitude on a spheroid).  Surface
     divergences are taken of Cartesian tensor fields, which are smooth on
     the sphere: \f$\nabla_s\cdot\mathbf{T} = \vec{a}^\alpha\cdot
     \partial_\alpha\mathbf{T}\f$, the derivatives by spherical harmonics.

@@ -75,9 +75,10 @@ void Foam::capsuleMembrane::evaluateForces
     const std::vector<referencePoint>& ref = reference();
 
     const bool withBending = bending && EB_ > 0;
-    const int nS = withBending ? 12 : 6;
+    const int nS = withBending ? 13 : 6;
 
-    // Cartesian tension (fields 0-5) and bending moment (6-11) tensors
+    // Cartesian tension (fields 0-5) and bending moment (6-11) tensors, and
+    // the tension's antisymmetric part (12, below)
     std::vector<double> S(nS*np), Sc(nS*nc), ST(nS*np), SP(nS*np);
 
     diag = diagnostics();
@@ -146,11 +147,24 @@ void Foam::capsuleMembrane::evaluateForces
             const scalar Mu21 = M21*g.gu11 + M22*g.gu12;
             const scalar Mu22 = M21*g.gu12 + M22*g.gu22;
 
-            putSymm
+            const symmTensor M
             (
-                S.data() + 6*np, np, p,
                 tangentialTensor(Mu11, 0.5*(Mu12 + Mu21), Mu22, g.a1, g.a2)
             );
+            putSymm(S.data() + 6*np, np, p, M);
+
+            // The balance of moments about the normal makes the tension
+            // non-symmetric where M and the curvature b do not commute (a
+            // reference other than a sphere): tau_skew = -skew(M.b), the
+            // tangential s (e1 e2 - e2 e1), whose divergence is n ^ grad_s s
+            // (docs/membrane.md); without it the load carries a torque
+            const vector bE2 =
+                (g.bMixed(1, 1)*(g.c1 & e2) + g.bMixed(1, 2)*(g.c2 & e2))*g.a1
+              + (g.bMixed(2, 1)*(g.c1 & e2) + g.bMixed(2, 2)*(g.c2 & e2))*g.a2;
+            const vector bTE1 =
+                (g.bMixed(1, 1)*(g.a1 & e1) + g.bMixed(2, 1)*(g.a2 & e1))*g.c1
+              + (g.bMixed(1, 2)*(g.a1 & e1) + g.bMixed(2, 2)*(g.a2 & e1))*g.c2;
+            S[12*np + p] = -0.5*((e1 & (M & bE2)) - (bTE1 & (M & e2)));
         }
     }
 
@@ -183,6 +197,10 @@ void Foam::capsuleMembrane::evaluateForces
                 (g.c1 & getSymm(ST.data() + 6*np, np, p))
               + (g.c2 & getSymm(SP.data() + 6*np, np, p));
             putVector(Q.data(), np, p, divM - (divM & g.n)*g.n);
+
+            const vector gradSkew =
+                ST[12*np + p]*g.c1 + SP[12*np + p]*g.c2;
+            force[p] += g.n ^ gradSkew;
         }
     }
 

@@ -86,6 +86,57 @@ TEST_CASE("no force in the reference state", "[mechanics]")
 }
 
 
+TEST_CASE("no force after a rigid rotation of a non-spherical reference",
+          "[mechanics]")
+{
+    // A tumbling capsule at small Ca is nearly a rotated reference: any
+    // frame dependence of the tension or the bending load would act on it
+    const membraneLaws::neoHookean nh(1);
+    const membraneLaws::Skalak sk(1, 10);
+    const referenceShapes::ellipsoid oblate(vector(1.26, 1.26, 0.63));
+    const referenceShapes::biconcave rbc(1, vector(0.2072, 2.0026, -1.1228));
+
+    // 0.7 rad about (1, 2, 3)/|.|: no symmetry axis of either shape
+    const vector a = vector(1, 2, 3)/mag(vector(1, 2, 3));
+    const double c = std::cos(0.7), s = std::sin(0.7);
+    const tensor R
+    (
+        c + a.x()*a.x()*(1 - c), a.x()*a.y()*(1 - c) - a.z()*s,
+        a.x()*a.z()*(1 - c) + a.y()*s,
+        a.y()*a.x()*(1 - c) + a.z()*s, c + a.y()*a.y()*(1 - c),
+        a.y()*a.z()*(1 - c) - a.x()*s,
+        a.z()*a.x()*(1 - c) - a.y()*s, a.z()*a.y()*(1 - c) + a.x()*s,
+        c + a.z()*a.z()*(1 - c)
+    );
+
+    for (const referenceShape* shape : {static_cast<const referenceShape*>(&oblate), static_cast<const referenceShape*>(&rbc)})
+    {
+        for (const membraneLaw* law : {static_cast<const membraneLaw*>(&nh), static_cast<const membraneLaw*>(&sk)})
+        {
+            const int N = 16;
+            capsuleMembrane cm(N, 32, *law, 0.05, *shape, vector(1, 2, 3));
+            std::vector<double> x(cm.coefficients());
+            for (int k = 0; k < N*N; ++k)
+            {
+                const vector v(x[k], x[N*N + k], x[2*N*N + k]);
+                const vector w = R & v;
+                x[k] = w.x();
+                x[N*N + k] = w.y();
+                x[2*N*N + k] = w.z();
+            }
+            cm.setCoefficients(x);
+            INFO(shape->type() << " " << law->type());
+            cm.computeForces(true, false);
+            CHECK(cm.diag().maxForceDensity < 1e-9);
+            CHECK(cm.diag().maxTension < 1e-10);
+            CHECK(cm.diag().minTension > -1e-10);
+            cm.computeForces(false, true);
+            CHECK(cm.diag().maxForceDensity < 1e-9);
+        }
+    }
+}
+
+
 TEST_CASE("uniform inflation: isotropic tension and the Laplace load of "
           "each law", "[mechanics]")
 {
@@ -234,28 +285,35 @@ TEST_CASE("uniaxial tension of the laws: exact closed form and the published "
 TEST_CASE("total force and torque vanish for random smooth deformations",
           "[mechanics]")
 {
+    // The bending load's torque vanishes only with the tension's
+    // antisymmetric part of the moment balance: without it, 2e-3 of
+    // sum |f| on the spheroid at any amplitude and N
     const referenceShapes::sphere s(1);
+    const referenceShapes::ellipsoid oblate(vector(1.26, 1.26, 0.63));
     const membraneLaws::Skalak sk(1, 2);
+    for (const referenceShape* shape : {static_cast<const referenceShape*>(&s), static_cast<const referenceShape*>(&oblate)})
+    for (const double amp : {0.15, 1e-3})
     for (const double EB : {0.0, 0.05})
     {
-        capsuleMembrane cm(16, 32, sk, EB, s, vector(0.5, 0, -1));
+        capsuleMembrane cm(16, 32, sk, EB, *shape, vector(0.5, 0, -1));
         std::vector<double> c = cm.coefficients();
-        perturb(c, 16, 6, 0.15, 42);
+        perturb(c, 16, 6, amp, 42);
         cm.setCoefficients(c);
         cm.computeForces();
 
         const pointField x(cm.points());
         const vectorField& f = cm.pointForces();
         const vector F = sum(f);
-        const vector T = sum(x ^ f);
-        const double scale = sum(mag(f));
-        INFO("bending modulus " << EB << ": |sum f| = " << mag(F)
-             << ", |sum x^f| = " << mag(T) << ", sum|f| = " << scale);
+        const vector T = sum((x - cm.measures().centroid) ^ f);
+        const double scale = sum(mag(f))*shape->radius();
+        INFO(shape->type() << ", amplitude " << amp << ", bending modulus "
+             << EB << ": |sum f| = " << mag(F) << ", |sum x^f| = " << mag(T)
+             << ", sum|f| R = " << scale);
         // The bending load is evaluated in product form, (div q) n +
         // Q.grad n, not as one divergence: its integral vanishes to the
         // accuracy of the M-grid quadrature, not to round-off
         const double tol = (EB > 0 ? 1e-8 : 1e-10);
-        CHECK(mag(F) < tol*scale);
+        CHECK(mag(F) < tol*sum(mag(f)));
         CHECK(mag(T) < 1e-8*scale);
     }
 }
