@@ -27,6 +27,8 @@ vorticity), per case:
     there): 'rolling' if lz and the in-plane inclination are then steady
     (lz within 1%, the inclination within 2 degrees over the last quarter),
     else 'leaving' (still turning out of the plane, or wobbling);
+    'leaving' also when lz is still falling, by more than 5% of its start
+    over the second half (a linear fit), wherever it has reached;
     otherwise 'tumbling' when the in-plane inclination turned by more than
     90 degrees over the second half, else 'swinging' (mean and amplitude of
     the inclination over the last quarter);
@@ -54,6 +56,9 @@ def classify(t, theta, lz, shape, short, long):
     th = theta[late]
     mean, amplitude = float(np.mean(th)), float(0.5 * (th.max() - th.min()))
     lzSteady = lz[late].max() - lz[late].min() < 0.01 * lz[-1]
+    # lz's change over the second half (a linear fit), over lz at t = 0: an
+    # axis still moving out of the shear plane, whatever lz has reached
+    drift = np.polyfit(t[half], lz[half], 1)[0] * (t[-1] - t[half][0]) / lz[0]
     if shape == "prolate":
         if lz[-1] > 0.95 * 2 * long and lzSteady:
             mode = "rolling"
@@ -64,6 +69,8 @@ def classify(t, theta, lz, shape, short, long):
     elif lz[-1] < 0.8 * lz[0]:
         steady = lzSteady and amplitude < math.radians(2)
         mode = "rolling" if steady else "leaving"
+    elif drift < -0.05:
+        mode = "leaving"
     elif theta[half].max() - theta[half].min() > math.pi / 2:
         mode = "tumbling"
     else:
