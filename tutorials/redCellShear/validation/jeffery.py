@@ -28,13 +28,14 @@ import sys
 import numpy as np
 
 from ggemtools import capsules
+from redCell import unwrap_axis
 
 
 def period(t, inclination):
     """(mean period, its spread, intervals used) from the passages of the
     inclination through pi/2 modulo pi: the axis along the flow, a quarter
     turn from its start, so that no passage falls in the start-up."""
-    theta = 0.5 * np.unwrap(2 * np.asarray(inclination))
+    theta = unwrap_axis(inclination)
     k = np.floor(theta / math.pi - 0.5)
     times = []
     for i in range(1, len(t)):
