@@ -12,6 +12,7 @@
 #include "biconcave.H"
 #include "testShapes.H"
 #include "mathematicalConstants.H"
+#include "transform.H"
 
 #include <cstdio>
 #include <fstream>
@@ -97,17 +98,7 @@ TEST_CASE("no force after a rigid rotation of a non-spherical reference",
     const referenceShapes::biconcave rbc(1, vector(0.2072, 2.0026, -1.1228));
 
     // 0.7 rad about (1, 2, 3)/|.|: no symmetry axis of either shape
-    const vector a = vector(1, 2, 3)/mag(vector(1, 2, 3));
-    const double c = std::cos(0.7), s = std::sin(0.7);
-    const tensor R
-    (
-        c + a.x()*a.x()*(1 - c), a.x()*a.y()*(1 - c) - a.z()*s,
-        a.x()*a.z()*(1 - c) + a.y()*s,
-        a.y()*a.x()*(1 - c) + a.z()*s, c + a.y()*a.y()*(1 - c),
-        a.y()*a.z()*(1 - c) - a.x()*s,
-        a.z()*a.x()*(1 - c) - a.y()*s, a.z()*a.y()*(1 - c) + a.x()*s,
-        c + a.z()*a.z()*(1 - c)
-    );
+    const tensor R(Ra(vector(1, 2, 3)/mag(vector(1, 2, 3)), 0.7));
 
     for (const referenceShape* shape : {static_cast<const referenceShape*>(&oblate), static_cast<const referenceShape*>(&rbc)})
     {
