@@ -147,24 +147,22 @@ void Foam::capsuleMembrane::evaluateForces
             const scalar Mu21 = M21*g.gu11 + M22*g.gu12;
             const scalar Mu22 = M21*g.gu12 + M22*g.gu22;
 
-            const symmTensor M
+            const scalar Ms12 = 0.5*(Mu12 + Mu21);
+            putSymm
             (
-                tangentialTensor(Mu11, 0.5*(Mu12 + Mu21), Mu22, g.a1, g.a2)
+                S.data() + 6*np, np, p,
+                tangentialTensor(Mu11, Ms12, Mu22, g.a1, g.a2)
             );
-            putSymm(S.data() + 6*np, np, p, M);
 
             // The balance of moments about the normal makes the tension
             // non-symmetric where M and the curvature b do not commute (a
             // reference other than a sphere): tau_skew = -skew(M.b), the
             // tangential s (e1 e2 - e2 e1), whose divergence is n ^ grad_s s
-            // (docs/membrane.md); without it the load carries a torque
-            const vector bE2 =
-                (g.bMixed(1, 1)*(g.c1 & e2) + g.bMixed(1, 2)*(g.c2 & e2))*g.a1
-              + (g.bMixed(2, 1)*(g.c1 & e2) + g.bMixed(2, 2)*(g.c2 & e2))*g.a2;
-            const vector bTE1 =
-                (g.bMixed(1, 1)*(g.a1 & e1) + g.bMixed(2, 1)*(g.a2 & e1))*g.c1
-              + (g.bMixed(1, 2)*(g.a1 & e1) + g.bMixed(2, 2)*(g.a2 & e1))*g.c2;
-            S[12*np + p] = -0.5*((e1 & (M & bE2)) - (bTE1 & (M & e2)));
+            // (docs/membrane.md); without it the load carries a torque.
+            // With t^ag = M^ab b_b^g: s = -(t^12 - t^21) (a1 ^ a2).n/2
+            const scalar t12 = Mu11*g.bMixed(2, 1) + Ms12*g.bMixed(2, 2);
+            const scalar t21 = Ms12*g.bMixed(1, 1) + Mu22*g.bMixed(1, 2);
+            S[12*np + p] = -0.5*(t12 - t21)*((g.a1 ^ g.a2) & g.n);
         }
     }
 
