@@ -116,6 +116,7 @@ public:
         std::vector<scalar> T1, T2;     //!< principal tensions
         std::vector<scalar> dilation;   //!< local area ratio J_s
         std::vector<scalar> meanCurvature;
+        std::vector<vector> normal;     //!< outward unit normal
     };
 
     //- The fine grid's integrals of the current shape: what most users

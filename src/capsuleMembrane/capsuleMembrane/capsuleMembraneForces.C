@@ -92,6 +92,7 @@ void Foam::capsuleMembrane::evaluateForces
     fields.T2.resize(np);
     fields.dilation.resize(np);
     fields.meanCurvature.resize(np);
+    fields.normal.resize(np);
 
     for (int p = 0; p < np; ++p)
     {
@@ -128,6 +129,7 @@ void Foam::capsuleMembrane::evaluateForces
         fields.T2[p] = halfTr - disc;
         fields.dilation[p] = std::sqrt(I2 + 1);
         fields.meanCurvature[p] = g.meanCurvature();
+        fields.normal[p] = g.n;
 
         diag.maxTension = max(diag.maxTension, fields.T1[p]);
         diag.minTension = min(diag.minTension, fields.T2[p]);

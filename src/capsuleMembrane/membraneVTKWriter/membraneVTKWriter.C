@@ -75,9 +75,12 @@ namespace
         const char* name,
         const std::vector<Foam::vector>& v,
         const int nLat,
-        const int nLon
+        const int nLon,
+        const bool unit = false
     )
     {
+        // At the poles: the mean of the nearest ring (unit vectors: its
+        // direction)
         Foam::vector n(Foam::Zero), s(Foam::Zero);
         for (int j = 0; j < nLon; ++j)
         {
@@ -86,6 +89,11 @@ namespace
         }
         n /= nLon;
         s /= nLon;
+        if (unit)
+        {
+            n /= Foam::mag(n);
+            s /= Foam::mag(s);
+        }
         os << "        <DataArray type=\"Float64\" Name=\"" << name
            << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
         for (const Foam::vector& x : v)
@@ -191,6 +199,7 @@ void Foam::membraneVTKWriter::write
         writeScalars(os, "tension2", fld.T2, nLat, nLon);
         writeScalars(os, "dilation", fld.dilation, nLat, nLon);
         writeScalars(os, "meanCurvature", fld.meanCurvature, nLat, nLon);
+        writeVectors(os, "normal", fld.normal, nLat, nLon, true);
         os << "      </PointData>\n";
     }
 

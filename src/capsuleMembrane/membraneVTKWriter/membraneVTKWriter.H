@@ -24,9 +24,12 @@ Description
         tension1/2      principal tensions (largest, smallest)
         dilation        local area ratio J_s
         meanCurvature   (1/R on a sphere)
+        normal          outward unit normal of the spectral surface (its
+                        normal and tangential load: forceDensity & normal)
 
     Positions at the poles are exact (spectral synthesis); point data there
-    are the average over the nearest latitude (display only).  A time series
+    are the average over the nearest latitude (display only; the normal's
+    direction).  A time series
     is kept in a ParaView '.series' file (JSON), rewritten atomically.
 
 SourceFiles

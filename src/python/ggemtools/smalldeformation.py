@@ -126,6 +126,82 @@ def linear_stresslet(Ca, lam, K):
     return float(S.real / (np.pi * Ca)), float(2 * S.imag / (4 * np.pi / 3) / Ca**2)
 
 
+def linear_load(Ca, lam, K):
+    """The steady linear response's membrane load on the fluid (linear_stresslet's
+    modes), f = sum_k [a_k Y_k n + b_k grad_s Y_k] with Y_k = n.T_k.n on
+    T1 = xy + yx, T2 = xx - yy, in units of eta gammaDot (a = 1): the
+    coefficients (a_T1, b_T1, a_T2, b_T2).  As Ca -> 0 it is minus the
+    traction of a freely rotating rigid sphere, 5 eta E.n: (-5/2, -5/4, 0, 0)
+    (E = T1/2; rigid_sphere_traction)."""
+    import numpy as np
+    Q, cE = mode_matrices(lam, K)
+    Z = np.linalg.solve(Q - 1j * Ca * np.eye(2), cE * Ca / 2)
+    f = membrane_load(K) @ Z / Ca
+    return np.array([f[0].real, f[1].real, f[0].imag, f[1].imag])
+
+
+def rigid_sphere_traction(point):
+    """The traction sigma.n on a rigid sphere (a = eta = 1) held in the pure
+    strain u = E.x, E = T1/2, at a point of its surface, from the exact Stokes
+    solution of the disturbance (sympy): what the load coefficients of
+    linear_load tend to as Ca -> 0 (it equals 5 E.n).  Also the solution's
+    momentum residual and velocity there, which a test checks are zero."""
+    import sympy as sp
+    x, y, z = sp.symbols("x y z", real=True)
+    X = sp.Matrix([x, y, z])
+    r = sp.sqrt(x**2 + y**2 + z**2)
+    E = sp.Matrix([[0, sp.Rational(1, 2), 0], [sp.Rational(1, 2), 0, 0], [0, 0, 0]])
+    xEx = (X.T * E * X)[0]
+    u = E * X - E * X / r**5 - sp.Rational(5, 2) * (1 / r**5 - 1 / r**7) * xEx * X
+    p = -5 * xEx / r**5
+    G = sp.Matrix(3, 3, lambda i, j: sp.diff(u[i], X[j]))
+    sigma = -p * sp.eye(3) + G + G.T
+    at = dict(zip((x, y, z), [sp.nsimplify(c) for c in point]))
+    residual = [sp.simplify((sum(sp.diff(u[i], v, 2) for v in X) - sp.diff(p, X[i])).subs(at))
+                for i in range(3)]
+    return ([float((sigma * X / r)[i].subs(at)) for i in range(3)],
+            [float(c) for c in residual], [float(c.subs(at)) for c in u])
+
+
+def fit_load_modes(points, triangles, force, normals=None):
+    """Least-squares fit of a membrane's load onto the modes of linear_load,
+    with an isotropic part c n: (a_T1, b_T1, a_T2, b_T2, c) and the rms
+    remainder over the surface relative to the rigid sphere's rms 5 |E.n|
+    (the part beyond these l = 2 modes).  points (n, 3), triangles (m, 3)
+    outward, force (n, 3); the area weights are the triangulation's (each
+    point a third of its triangles) and so are the normals unless given (the
+    VTK's 'normal': the triangles' are second order in the spacing, 0.1% of
+    the tangential part at a 32 x 64 grid); the shape may be the deformed
+    one; grad_s Y = 2 (I - n n).T.n."""
+    import numpy as np
+    X = np.asarray(points, dtype=float)
+    F = np.asarray(force, dtype=float)
+    tri = np.asarray(triangles, dtype=int)
+    cross = np.cross(X[tri[:, 1]] - X[tri[:, 0]], X[tri[:, 2]] - X[tri[:, 0]])
+    w = np.zeros(len(X))
+    n = np.zeros_like(X)
+    for k in range(3):
+        np.add.at(w, tri[:, k], 0.5 * np.linalg.norm(cross, axis=1) / 3)
+        np.add.at(n, tri[:, k], cross)
+    if normals is not None:
+        n = np.array(normals, dtype=float)
+    n /= np.linalg.norm(n, axis=1)[:, None]
+    cols = []
+    for T in (np.array([[0, 1, 0], [1, 0, 0], [0, 0, 0.]]), np.diag([1.0, -1.0, 0.0])):
+        Tn = n @ T
+        Y = np.sum(Tn * n, axis=1)[:, None]
+        cols += [Y * n, 2 * (Tn - Y * n)]
+    cols.append(n)
+    A = np.stack(cols, axis=-1)
+    s = np.sqrt(w)[:, None]
+    coef = np.linalg.lstsq((A * s[:, :, None]).reshape(-1, A.shape[-1]),
+                           (F * s).reshape(-1), rcond=None)[0]
+    rest = F - A @ coef
+    En = 2.5 * np.stack([n[:, 1], n[:, 0], 0 * n[:, 0]], axis=1)
+    return coef, float(np.sqrt(np.sum(w * np.sum(rest**2, axis=1))
+                                / np.sum(w * np.sum(En**2, axis=1))))
+
+
 def normal_stress_slope(K):
     """n1 in N1/(phi eta gammaDot) = n1 Ca + O(Ca^3), K the area modulus in
     units of G (any viscosity ratio)."""

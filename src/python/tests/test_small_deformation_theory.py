@@ -4,6 +4,7 @@ Chaffey & Brenner's (1967) drop relaxation, Taylor's (1932) drop stresslet
 and Schowalter, Chaffey & Brenner's (1968) drop N1 at every viscosity ratio,
 and Barthes-Biesel & Rallison's (1981) capsule deformation."""
 
+import math
 import unittest
 
 from ggemtools import smalldeformation as sd
@@ -75,6 +76,69 @@ class SmallDeformationTheory(unittest.TestCase):
             self.assertAlmostEqual(D[0] / Ca / sd.deformation_slope(3.0), 1, places=5)
             self.assertAlmostEqual((math.pi / 4 - theta[0]) / Ca / sd.inclination_slope(lv, 3.0),
                                    1, places=3)
+
+    def test_load_tends_to_the_rigid_sphere_traction(self):
+        import numpy as np
+        # The exact rigid-sphere solution: Stokes, at rest on the sphere, and
+        # its traction 5 E.n, which is -(the linear load) as Ca -> 0
+        for pt in ((0.3, -0.5, math.sqrt(0.66)), (0.0, 0.6, -0.8), (1.0, 0.0, 0.0)):
+            t, residual, u = sd.rigid_sphere_traction(pt)
+            self.assertEqual(max(abs(v) for v in residual + u), 0.0)
+            En = (0.5 * pt[1], 0.5 * pt[0], 0.0)
+            for i in range(3):
+                self.assertAlmostEqual(t[i], 5 * En[i], places=12)
+        for lv in (0.2, 1, 10):
+            for Kv in (3.0, 21.0):
+                a = sd.linear_load(1e-9, lv, Kv)
+                for got, want in zip(a, (-2.5, -1.25, 0.0, 0.0)):
+                    self.assertAlmostEqual(got, want, places=5)
+        # The lag's part grows linearly with Ca and with the viscosity ratio
+        self.assertLess(sd.linear_load(0.01, 1, 3.0)[2], -0.1)
+        self.assertLess(sd.linear_load(0.01, 10, 3.0)[2], sd.linear_load(0.01, 1, 3.0)[2])
+
+    def test_fit_load_modes_recovers_the_modes_of_a_sampled_load(self):
+        import numpy as np
+        # A latitude-longitude triangulation of a sphere of radius 1.3 about
+        # (1, 2, 3); the load sampled at its points with known coefficients
+        nt, nphi = 40, 80
+        th = (np.arange(nt) + 0.5) * math.pi / nt
+        ph = np.arange(nphi) * 2 * math.pi / nphi
+        T, P = np.meshgrid(th, ph, indexing="ij")
+        n = np.stack([np.sin(T) * np.cos(P), np.sin(T) * np.sin(P), np.cos(T)], -1).reshape(-1, 3)
+        n = np.vstack([n, [[0, 0, 1], [0, 0, -1]]])
+        X = np.array([1.0, 2.0, 3.0]) + 1.3 * n
+        tris = []
+        N0, S0 = nt * nphi, nt * nphi + 1
+        for j in range(nphi):
+            jn = (j + 1) % nphi
+            tris.append((N0, j, jn))
+            tris.append((S0, (nt - 1) * nphi + jn, (nt - 1) * nphi + j))
+        for i in range(nt - 1):
+            for j in range(nphi):
+                jn = (j + 1) % nphi
+                a, b, c, d = i * nphi + j, i * nphi + jn, (i + 1) * nphi + j, (i + 1) * nphi + jn
+                tris += [(a, c, d), (a, d, b)]
+        want = np.array([-2.4, -1.3, -0.17, -0.02, 0.4])
+        T1 = np.array([[0, 1, 0], [1, 0, 0], [0, 0, 0.]])
+        T2 = np.diag([1.0, -1.0, 0.0])
+        F = want[4] * n
+        for k, Tk in enumerate((T1, T2)):
+            Tn = n @ Tk
+            Y = np.sum(Tn * n, axis=1)[:, None]
+            F = F + want[2 * k] * Y * n + want[2 * k + 1] * 2 * (Tn - Y * n)
+        coef, rest = sd.fit_load_modes(X, tris, F)
+        for got, w in zip(coef, want):
+            self.assertAlmostEqual(got, w, delta=2e-3 * abs(w) + 1e-4)
+        self.assertLess(rest, 5e-3)
+        # The rigid sphere's traction is the mode (2.5, 1.25) of T1 alone
+        coef, rest = sd.fit_load_modes(X, tris, 5 * np.stack([0.5 * n[:, 1], 0.5 * n[:, 0],
+                                                              0 * n[:, 0]], axis=1))
+        for got, w in zip(coef, (2.5, 1.25, 0, 0, 0)):
+            self.assertAlmostEqual(got, w, delta=5e-3)
+        # A part beyond the l = 2 modes is left as the remainder (an l = 3
+        # normal load, orthogonal to every mode)
+        coef, rest = sd.fit_load_modes(X, tris, F + (n[:, 2]**3 - 0.6 * n[:, 2])[:, None] * n)
+        self.assertGreater(rest, 0.02)
 
     def test_closed_forms_match_the_derivation(self):
         lam, K = self.d["symbols"]

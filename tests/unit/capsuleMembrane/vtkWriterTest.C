@@ -124,6 +124,20 @@ TEST_CASE("VTK polydata of a membrane: counts, closed outward "
     }
     CHECK(int(dataArray(xml, "Name=\"forceDensity\"").size()) == 3*np);
 
+    // The normals: the ellipsoid's (x/a^2, y/b^2, z/c^2) direction at every
+    // point, the poles included (the shape is of degree 1, exact at N 8)
+    const std::vector<double> nrm = dataArray(xml, "Name=\"normal\"");
+    REQUIRE(int(nrm.size()) == 3*np);
+    double normalError = 0;
+    for (int p = 0; p < np; ++p)
+    {
+        vector exact(X[3*p]/sqr(1.3), X[3*p + 1]/sqr(0.9), X[3*p + 2]/sqr(0.8));
+        exact /= mag(exact);
+        const vector n(nrm[3*p], nrm[3*p + 1], nrm[3*p + 2]);
+        normalError = std::max(normalError, mag(n - exact));
+    }
+    CHECK(normalError < 1e-8);
+
     // The series lists both files; a new writer (restart) picks them up and
     // replaces the entries from the restart time on
     const std::string js = slurp(dir/"capsule0.vtp.series");

@@ -47,6 +47,18 @@ D_lin has passed half its steady value; and the steady stresslet of the
 same linear response (smalldeformation.linear_stresslet): S_xy and N1 at
 each Ca, which the rotation makes fall with lambda Ca.  The membrane's own
 nonlinearity (O(Ca^2), the same at every lambda) is what is left.
+
+And the membrane's load at the end (the VTK's forceDensity, which sets the
+tensions): fitted onto the l = 2 modes a Y n + b grad_s Y of T1 = xy + yx
+(along the strain) and T2 = xx - yy (the lag) with an isotropic part
+(smalldeformation.fit_load_modes), against the same linear response's load
+at that Ca and lambda (smalldeformation.linear_load), each error relative
+to the rigid sphere's (5/2 for a, 5/4 for b), and the remainder beyond these
+modes; the limit Ca -> 0 of the T1 parts (even in Ca) against minus the
+traction of a freely rotating rigid sphere, 5 eta E.n: normal -5/2 and
+tangential -5/4 (smalldeformation.rigid_sphere_traction).  This tests the
+load point by point, its normal and tangential parts apart, where the
+stresslet above is one moment of it.
 """
 import collections
 import csv
@@ -66,6 +78,18 @@ def intrinsic_viscosity(case):
         return float("nan")
     s = readers.read_time_series(path)
     return float((s["etaRelative"][-1] - 1) / s["phi"][-1])
+
+
+def load_modes(case):
+    """(a_T1, b_T1, a_T2, b_T2), the remainder of the last membrane's load
+    (forceDensity of the last VTK file), nans without one."""
+    path = os.path.join(case, "VTK", "capsule0.vtp.series")
+    if not os.path.exists(path):
+        return np.full(4, np.nan), float("nan")
+    X, d = readers.read_vtp(readers.read_vtp_series(path)[-1][1])
+    coef, rest = smalldeformation.fit_load_modes(
+        X, d["connectivity"].astype(int).reshape(-1, 3), d["forceDensity"], d.get("normal"))
+    return coef[:4], rest
 
 
 def limit_name(law, C, lam):
@@ -117,6 +141,9 @@ def main(cases):
         SxyLin, n1Lin = smalldeformation.linear_stresslet(Ca, lam, K)
         if law == "neoHookean":
             startUps.append((lam, Ca, t, D, Dlin))
+        load, loadRest = load_modes(case)
+        loadLin = smalldeformation.linear_load(Ca, lam, K)
+        scale = np.array([2.5, 1.25, 2.5, 1.25])
         row = {
             "case": case, "law": law, "C": C, "lambda": lam, "Ca": Ca, "N": int(p["N"]),
             "xi": float(p["xi"]), "inclinationDeg": float(s["inclination"][-1] * 180 / math.pi),
@@ -134,6 +161,12 @@ def main(cases):
             "transientError": float(np.max(np.abs(D - Dlin)) / Dlin[-1]),
             "thetaLinearErrorDeg": float(np.degrees(np.max(np.abs(s["inclination"][risen]
                                                                   - thetaLin[risen])))),
+            "loadNormalT1": load[0], "loadTangentialT1": load[1],
+            "loadNormalT2": load[2], "loadTangentialT2": load[3],
+            "loadNormalT1Linear": loadLin[0], "loadTangentialT1Linear": loadLin[1],
+            "loadNormalT2Linear": loadLin[2], "loadTangentialT2Linear": loadLin[3],
+            "loadError": float(np.max(np.abs(load - loadLin) / scale)),
+            "loadRemainder": loadRest,
         }
         rows.append(row)
         byLaw.setdefault((law, C, lam), []).append(row)
@@ -155,6 +188,14 @@ def main(cases):
                              DlinearOverCa=float("nan"), transientError=float("nan"),
                              SxyLinearOverPi=float("nan"), N1linearOverCa=float("nan"),
                              thetaLinearErrorDeg=float("nan"),
+                             loadNormalT1=limit("loadNormalT1"),
+                             loadTangentialT1=limit("loadTangentialT1"),
+                             loadNormalT2=float("nan"), loadTangentialT2=float("nan"),
+                             loadNormalT1Linear=-2.5, loadTangentialT1Linear=-1.25,
+                             loadNormalT2Linear=0.0, loadTangentialT2Linear=0.0,
+                             loadError=max(abs(limit("loadNormalT1") / -2.5 - 1),
+                                           abs(limit("loadTangentialT1") / -1.25 - 1)),
+                             loadRemainder=float("nan"),
                              inclinationDeg=45.0, inclinationSlope=limit("inclinationSlope")))
     for r in rows:
         r["stressletError"] = r["SxyOverPi"] / r["rigidSphere"] - 1
@@ -195,6 +236,17 @@ def main(cases):
                       100 * r["transientError"], r["thetaLinearErrorDeg"], r["SxyOverPi"],
                       r["SxyLinearOverPi"], 100 * r["SxyLinearError"], r["N1overCa"],
                       r["N1linearOverCa"], 100 * r["N1linearError"]))
+
+    print("\nThe membrane's load against the linear response (units eta gammaDot a; Ca 0:"
+          " the T1 parts' limit against the rigid sphere's 5 eta E.n):")
+    print("%-45s %6s %6s %19s %19s %19s %19s %9s %9s" % (
+        "case", "lambda", "Ca", "a_T1 (theory)", "b_T1 (theory)", "a_T2 (theory)",
+        "b_T2 (theory)", "error", "remainder"))
+    for r in rows:
+        print("%-45s %6g %6g" % (r["case"], r["lambda"], r["Ca"])
+              + "".join(" %9.5f(%8.5f)" % (r["load%s" % k], r["load%sLinear" % k])
+                        for k in ("NormalT1", "TangentialT1", "NormalT2", "TangentialT2"))
+              + " %8.3f%% %8.3f%%" % (100 * r["loadError"], 100 * r["loadRemainder"]))
 
     import matplotlib
     matplotlib.use("Agg")
