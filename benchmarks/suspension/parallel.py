@@ -129,14 +129,9 @@ def repeated(L, viscosityRatio, K):
 
 
 if __name__ == "__main__":
-    args = sys.argv[1:]
-    ratio, repeat = 1.0, 0
-    while args[:1] in (["-lambda"], ["-repeat"]):
-        if args[0] == "-lambda":
-            ratio = float(args[1])
-        else:
-            repeat = int(args[1])
-        args = args[2:]
+    opts, args = bench.leading_options(sys.argv[1:], {"-lambda": (float, 1.0),
+                                                       "-repeat": (int, 0)})
+    ratio, repeat = opts["-lambda"], opts["-repeat"]
     L = int(args[0]) if args else 32
     if repeat:
         repeated(L, ratio, repeat)

@@ -97,9 +97,5 @@ def main(lengths, viscosityRatio=1.0):
 
 
 if __name__ == "__main__":
-    args = sys.argv[1:]
-    ratio = 1.0
-    if args[:1] == ["-lambda"]:
-        ratio = float(args[1])
-        args = args[2:]
-    main([int(a) for a in args] or [8, 12, 16, 24, 32, 46], ratio)
+    opts, args = bench.leading_options(sys.argv[1:], {"-lambda": (float, 1.0)})
+    main([int(a) for a in args] or [8, 12, 16, 24, 32, 46], opts["-lambda"])

@@ -24,6 +24,26 @@ PARTS = ("membrane", "local", "spreading", "wall", "interpolation", "global solv
          "checks", "contrast", "move")
 
 
+def leading_options(args, options):
+    """({name: value}, the rest) of a benchmark's command line: the leading
+    '-name value' pairs for the names of options ({name: (type, default)}),
+    in any order, then the positional arguments.  A missing or malformed
+    value, or an option not in options, exits with a message naming it."""
+    import sys
+    values = {name: default for name, (_, default) in options.items()}
+    args = list(args)
+    while args and args[0].startswith("-"):
+        name = args[0]
+        if name not in options:
+            sys.exit("unknown option %s (options: %s)" % (name, " ".join(sorted(options))))
+        try:
+            values[name] = options[name][0](args[1])
+        except (IndexError, ValueError):
+            sys.exit("option %s needs a %s value" % (name, options[name][0].__name__))
+        args = args[2:]
+    return values, args
+
+
 def project():
     return project_dir()
 

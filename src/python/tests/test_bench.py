@@ -75,5 +75,23 @@ class RunCache(unittest.TestCase):
         self.assertNotEqual(bench.build_digest(), before)
 
 
+
+class LeadingOptions(unittest.TestCase):
+    options = {"-lambda": (float, 1.0), "-repeat": (int, 0)}
+
+    def test_pairs_in_any_order_then_the_positional_arguments(self):
+        self.assertEqual(bench.leading_options(["-repeat", "3", "-lambda", "5", "32"],
+                                               self.options),
+                         ({"-lambda": 5.0, "-repeat": 3}, ["32"]))
+        self.assertEqual(bench.leading_options([], self.options),
+                         ({"-lambda": 1.0, "-repeat": 0}, []))
+
+    def test_unknown_option_or_bad_value_exits_naming_it(self):
+        for args, word in ((["-lamda", "5"], "-lamda"), (["-lambda"], "-lambda"),
+                           (["-repeat", "x"], "-repeat")):
+            with self.assertRaises(SystemExit) as e:
+                bench.leading_options(args, self.options)
+            self.assertIn(word, str(e.exception.code))
+
 if __name__ == "__main__":
     unittest.main()
