@@ -163,6 +163,22 @@ def rigid_sphere_traction(point):
             [float(c) for c in residual], [float(c.subs(at)) for c in u])
 
 
+def rigid_sphere_tension(n):
+    """The membrane tension (a = eta = gammaDot = 1) that carries the load
+    -5 E.n of rigid_sphere_traction, E = T1/2, at unit normals n (k, 3):
+    tau = 5 [P.E.P + (n.E.n) P], P = I - n n, arrays (k, 3, 3).  A sphere's
+    membrane is statically determinate (the trace from the normal balance,
+    the rest from the tangential one: no traceless divergence-free tangent
+    tensor lives on a sphere), so this is the Ca -> 0 tension of every law;
+    its principal values reach +5/2 and -5/2 (a compression)."""
+    import numpy as np
+    n = np.asarray(n, dtype=float)
+    E = np.array([[0, 0.5, 0], [0.5, 0, 0], [0, 0, 0.]])
+    P = np.eye(3)[None] - n[:, :, None] * n[:, None, :]
+    Y = np.einsum("pi,ij,pj->p", n, E, n)
+    return 5 * (P @ E @ P + Y[:, None, None] * P)
+
+
 def fit_load_modes(points, triangles, force, normals=None):
     """Least-squares fit of a membrane's load onto the modes of linear_load,
     with an isotropic part c n: (a_T1, b_T1, a_T2, b_T2, c) and the rms

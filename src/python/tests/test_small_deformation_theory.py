@@ -96,6 +96,40 @@ class SmallDeformationTheory(unittest.TestCase):
         self.assertLess(sd.linear_load(0.01, 1, 3.0)[2], -0.1)
         self.assertLess(sd.linear_load(0.01, 10, 3.0)[2], sd.linear_load(0.01, 1, 3.0)[2])
 
+    def test_rigid_sphere_tension_carries_the_load_and_reaches_five_halves(self):
+        import numpy as np
+        import sympy as sp
+        # Its surface divergence P_ik d_k tau_ij (tau extended as a function
+        # of x/|x|) is the load -5 E.n at every point: equilibrium
+        x, y, z = sp.symbols("x y z", real=True)
+        X = sp.Matrix([x, y, z])
+        n = X / sp.sqrt(x**2 + y**2 + z**2)
+        P = sp.eye(3) - n * n.T
+        E = sp.Matrix([[0, sp.Rational(1, 2), 0], [sp.Rational(1, 2), 0, 0], [0, 0, 0]])
+        tau = 5 * (P * E * P + (n.T * E * n)[0] * P)
+        div = [sum(P[i, k] * sp.diff(tau[i, j], X[k]) for i in range(3) for k in range(3))
+               for j in range(3)]
+        for pt in ((0.3, -0.5, math.sqrt(0.66)), (2 / 7, 3 / 7, 6 / 7), (0.0, 0.6, -0.8)):
+            at = dict(zip((x, y, z), [sp.nsimplify(c) for c in pt]))
+            En = (0.5 * pt[1], 0.5 * pt[0], 0.0)
+            for j in range(3):
+                self.assertAlmostEqual(float(div[j].subs(at)), -5 * En[j], places=12)
+            # the numeric form is the same tensor
+            num = sd.rigid_sphere_tension(np.array([pt]))[0]
+            for i in range(3):
+                for j in range(3):
+                    self.assertAlmostEqual(num[i, j], float(tau[i, j].subs(at)), places=12)
+        # Tangent to the sphere, and its principal values span -5/2 to 5/2
+        rng = np.random.default_rng(1)
+        v = rng.normal(size=(20000, 3))
+        v /= np.linalg.norm(v, axis=1)[:, None]
+        t = sd.rigid_sphere_tension(v)
+        self.assertLess(np.abs(np.einsum("pij,pj->pi", t, v)).max(), 1e-12)
+        w = np.linalg.eigvalsh(t)
+        self.assertAlmostEqual(w.max(), 2.5, delta=2e-3)
+        self.assertAlmostEqual(w.min(), -2.5, delta=2e-3)
+        self.assertLess(w.max(), 2.5 + 1e-12)
+
     def test_fit_load_modes_recovers_the_modes_of_a_sampled_load(self):
         import numpy as np
         # A latitude-longitude triangulation of a sphere of radius 1.3 about

@@ -58,7 +58,16 @@ modes; the limit Ca -> 0 of the T1 parts (even in Ca) against minus the
 traction of a freely rotating rigid sphere, 5 eta E.n: normal -5/2 and
 tangential -5/4 (smalldeformation.rigid_sphere_traction).  This tests the
 load point by point, its normal and tangential parts apart, where the
-stresslet above is one moment of it.
+stresslet above is one moment of it.  And the tensions the load comes from
+(the VTK's tension1, tension2): the membrane of a sphere is statically
+determinate, so as Ca -> 0 its tension is fixed by that load whatever the
+law, tau = 5 eta gammaDot a [P.E.P + (n.E.n) P] (P = I - n n;
+smalldeformation.rigid_sphere_tension), whose
+largest principal tension is +5/2 eta gammaDot a and whose smallest is
+-5/2 (a compression, along the compressional axis of the strain);
+the largest and smallest over the membrane at each Ca, and their limit
+through the two Ca (T0 + k Ca: in units of eta gammaDot a they have an O(Ca)
+part, the isotropic tension of the second-order area change).
 """
 import collections
 import csv
@@ -82,14 +91,15 @@ def intrinsic_viscosity(case):
 
 def load_modes(case):
     """(a_T1, b_T1, a_T2, b_T2), the remainder of the last membrane's load
-    (forceDensity of the last VTK file), nans without one."""
+    (forceDensity of the last VTK file), and its largest and smallest
+    principal tension (tension1, tension2); nans without one."""
     path = os.path.join(case, "VTK", "capsule0.vtp.series")
     if not os.path.exists(path):
-        return np.full(4, np.nan), float("nan")
+        return np.full(4, np.nan), float("nan"), float("nan"), float("nan")
     X, d = readers.read_vtp(readers.read_vtp_series(path)[-1][1])
     coef, rest = smalldeformation.fit_load_modes(
         X, d["connectivity"].astype(int).reshape(-1, 3), d["forceDensity"], d.get("normal"))
-    return coef[:4], rest
+    return coef[:4], rest, float(d["tension1"].max()), float(d["tension2"].min())
 
 
 def limit_name(law, C, lam):
@@ -141,7 +151,7 @@ def main(cases):
         SxyLin, n1Lin = smalldeformation.linear_stresslet(Ca, lam, K)
         if law == "neoHookean":
             startUps.append((lam, Ca, t, D, Dlin))
-        load, loadRest = load_modes(case)
+        load, loadRest, maxTension, minTension = load_modes(case)
         loadLin = smalldeformation.linear_load(Ca, lam, K)
         scale = np.array([2.5, 1.25, 2.5, 1.25])
         row = {
@@ -167,6 +177,7 @@ def main(cases):
             "loadNormalT2Linear": loadLin[2], "loadTangentialT2Linear": loadLin[3],
             "loadError": float(np.max(np.abs(load - loadLin) / scale)),
             "loadRemainder": loadRest,
+            "maxTension": maxTension, "minTension": minTension,
         }
         rows.append(row)
         byLaw.setdefault((law, C, lam), []).append(row)
@@ -196,6 +207,10 @@ def main(cases):
                              loadError=max(abs(limit("loadNormalT1") / -2.5 - 1),
                                            abs(limit("loadTangentialT1") / -1.25 - 1)),
                              loadRemainder=float("nan"),
+                             maxTension=(b["Ca"] * a["maxTension"] - a["Ca"] * b["maxTension"])
+                             / (b["Ca"] - a["Ca"]),
+                             minTension=(b["Ca"] * a["minTension"] - a["Ca"] * b["minTension"])
+                             / (b["Ca"] - a["Ca"]),
                              inclinationDeg=45.0, inclinationSlope=limit("inclinationSlope")))
     for r in rows:
         r["stressletError"] = r["SxyOverPi"] / r["rigidSphere"] - 1
@@ -204,6 +219,9 @@ def main(cases):
         r["N1error"] = r["N1overCa"] / r["N1theory"] - 1
         r["N1linearError"] = r["N1overCa"] / r["N1linearOverCa"] - 1
         r["SxyLinearError"] = r["SxyOverPi"] / r["SxyLinearOverPi"] - 1
+        # Tensions in units of eta gammaDot a (the tutorial's units are 1)
+        r["maxTensionError"] = r["maxTension"] / 2.5 - 1
+        r["minTensionError"] = r["minTension"] / -2.5 - 1
     with open("smallDeformation.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
@@ -247,6 +265,15 @@ def main(cases):
               + "".join(" %9.5f(%8.5f)" % (r["load%s" % k], r["load%sLinear" % k])
                         for k in ("NormalT1", "TangentialT1", "NormalT2", "TangentialT2"))
               + " %8.3f%% %8.3f%%" % (100 * r["loadError"], 100 * r["loadRemainder"]))
+
+    print("\nThe largest and smallest principal tension over the membrane (eta gammaDot a;"
+          " Ca 0: their limit T0 + k Ca, against +-5/2):")
+    print("%-45s %6s %6s %10s %9s %10s %9s" % ("case", "lambda", "Ca", "largest", "vs 5/2",
+                                               "smallest", "vs -5/2"))
+    for r in rows:
+        print("%-45s %6g %6g %10.5f %+8.3f%% %10.5f %+8.3f%%" % (
+            r["case"], r["lambda"], r["Ca"], r["maxTension"], 100 * r["maxTensionError"],
+            r["minTension"], 100 * r["minTensionError"]))
 
     import matplotlib
     matplotlib.use("Agg")
