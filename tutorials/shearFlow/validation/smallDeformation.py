@@ -189,6 +189,10 @@ def main(cases):
             def limit(key):
                 # y = y0 + c Ca^2 through the two points, at Ca = 0
                 return (r2 * a[key] - b[key]) / (r2 - 1)
+
+            def linear_limit(key):
+                # y = y0 + c Ca through the two points, at Ca = 0
+                return (b["Ca"] * a[key] - a["Ca"] * b[key]) / (b["Ca"] - a["Ca"])
             lim, Slim, Ilim = limit("DoverCa"), limit("SxyOverPi"), limit("intrinsicViscosity")
             k = a["theory"]
             rows.append(dict(a, case=limit_name(law, C, lam), Ca=0.0, tEnd=float("nan"),
@@ -207,10 +211,8 @@ def main(cases):
                              loadError=max(abs(limit("loadNormalT1") / -2.5 - 1),
                                            abs(limit("loadTangentialT1") / -1.25 - 1)),
                              loadRemainder=float("nan"),
-                             maxTension=(b["Ca"] * a["maxTension"] - a["Ca"] * b["maxTension"])
-                             / (b["Ca"] - a["Ca"]),
-                             minTension=(b["Ca"] * a["minTension"] - a["Ca"] * b["minTension"])
-                             / (b["Ca"] - a["Ca"]),
+                             maxTension=linear_limit("maxTension"),
+                             minTension=linear_limit("minTension"),
                              inclinationDeg=45.0, inclinationSlope=limit("inclinationSlope")))
     for r in rows:
         r["stressletError"] = r["SxyOverPi"] / r["rigidSphere"] - 1
