@@ -126,6 +126,13 @@ def linear_stresslet(Ca, lam, K):
     return float(S.real / (np.pi * Ca)), float(2 * S.imag / (4 * np.pi / 3) / Ca**2)
 
 
+# The two strain tensors of the shear plane on which the modes and loads
+# are written: T1 along the strain of u_x = gammaDot y (E = T1/2), T2 along
+# the lag of the steady shape
+T1 = ((0.0, 1.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+T2 = ((1.0, 0.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, 0.0))
+
+
 def linear_load(Ca, lam, K):
     """The steady linear response's membrane load on the fluid (linear_stresslet's
     modes), f = sum_k [a_k Y_k n + b_k grad_s Y_k] with Y_k = n.T_k.n on
@@ -173,7 +180,7 @@ def rigid_sphere_tension(n):
     its principal values reach +5/2 and -5/2 (a compression)."""
     import numpy as np
     n = np.asarray(n, dtype=float)
-    E = np.array([[0, 0.5, 0], [0.5, 0, 0], [0, 0, 0.]])
+    E = 0.5 * np.array(T1)
     P = np.eye(3)[None] - n[:, :, None] * n[:, None, :]
     Y = np.einsum("pi,ij,pj->p", n, E, n)
     return 5 * (P @ E @ P + Y[:, None, None] * P)
@@ -203,7 +210,7 @@ def fit_load_modes(points, triangles, force, normals=None):
         n = np.array(normals, dtype=float)
     n /= np.linalg.norm(n, axis=1)[:, None]
     cols = []
-    for T in (np.array([[0, 1, 0], [1, 0, 0], [0, 0, 0.]]), np.diag([1.0, -1.0, 0.0])):
+    for T in (np.array(T1), np.array(T2)):
         Tn = n @ T
         Y = np.sum(Tn * n, axis=1)[:, None]
         cols += [Y * n, 2 * (Tn - Y * n)]
@@ -213,9 +220,9 @@ def fit_load_modes(points, triangles, force, normals=None):
     coef = np.linalg.lstsq((A * s[:, :, None]).reshape(-1, A.shape[-1]),
                            (F * s).reshape(-1), rcond=None)[0]
     rest = F - A @ coef
-    En = 2.5 * np.stack([n[:, 1], n[:, 0], 0 * n[:, 0]], axis=1)
+    rigid = 2.5 * n @ np.array(T1)      # 5 E.n
     return coef, float(np.sqrt(np.sum(w * np.sum(rest**2, axis=1))
-                                / np.sum(w * np.sum(En**2, axis=1))))
+                                / np.sum(w * np.sum(rigid**2, axis=1))))
 
 
 def normal_stress_slope(K):
