@@ -23,12 +23,18 @@ Description
     and per evaluation, and the
     largest difference from the one-sided sum (each target summing every
     source, G_l(r).f_j for every pair: the reference the symmetric sum must
-    equal to round-off); writes CSV to the file given as the first argument
-    (default localSum.csv); the box lengths L may follow it.
+    equal to round-off).  Then the spreading of the same sources at the
+    cell centres of the scene's mesh (spacing 1/2, screenedForcing, g_alpha
+    from its table against r^2) beside the loop it replaced (the table
+    against r, a square root per source), both against the closed form of
+    g_alpha.  Writes CSV to the file given as the first argument (default
+    localSum.csv); the box lengths L may follow it.
 
 \*---------------------------------------------------------------------------*/
 
 #include "localPairSum.H"
+#include "screenedForcing.H"
+#include "pairLoopClones.H"
 #include "mathematicalConstants.H"
 
 #include <chrono>
@@ -36,6 +42,7 @@ Description
 #include <fstream>
 #include <random>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 using namespace Foam;
@@ -83,18 +90,104 @@ static tmp<vectorField> scalarPairSum
 }
 
 
+// The spreading's loop as it was before 2026-12-22 (screenedForcing with
+// g_alpha tabulated against r: a square root per source); timed beside
+// screenedForcing, repetition by repetition
+GGEM_PAIR_LOOP_CLONES
+static void addScreenedRunAgainstR
+(
+    const label m,
+    const double* px, const double* py, const double* pz,
+    const double* fx, const double* fy, const double* fz,
+    const double x0, const double y0, const double z0,
+    const double rc2,
+    const double* g, const label n, const double invH,
+    double a[3]
+)
+{
+    double ax = 0, ay = 0, az = 0;
+    #pragma omp simd reduction(+:ax, ay, az)
+    for (label s = 0; s < m; ++s)
+    {
+        const double rx = x0 - px[s], ry = y0 - py[s], rz = z0 - pz[s];
+        const double r2 = rx*rx + ry*ry + rz*rz;
+        const double inside = (r2 < rc2);
+        const double w =
+            inside
+           *radialTable::interpolate(g, n, invH, std::sqrt(r2 < rc2 ? r2 : rc2));
+        ax += w*fx[s];
+        ay += w*fy[s];
+        az += w*fz[s];
+    }
+    a[0] += ax;
+    a[1] += ay;
+    a[2] += az;
+}
+
+
+static vectorField spreadAgainstR
+(
+    const screenedStokeslet& G,
+    const radialTable& gr,
+    const pointBins& bins,
+    const UList<vector>& forces,
+    const UList<point>& targets
+)
+{
+    const pointField& x = bins.sortedPoints();
+    const labelList& index = bins.sortedIndex();
+    const label nS = x.size();
+    std::vector<double> c(6*std::size_t(nS));
+    for (label s = 0; s < nS; ++s)
+    {
+        for (direction d = 0; d < 3; ++d)
+        {
+            c[d*nS + s] = x[s][d];
+            c[(3 + d)*nS + s] = forces[index[s]][d];
+        }
+    }
+    const double rc = G.cutoff();
+    vectorField rho(targets.size(), Zero);
+    forAll(targets, t)
+    {
+        double a[3] = {0, 0, 0};
+        const point& y = targets[t];
+        bins.forNeighbourRuns
+        (
+            y,
+            rc,
+            [&](const label first, const label last)
+            {
+                const double* p = c.data() + first;
+                addScreenedRunAgainstR
+                (
+                    last - first, p, p + nS, p + 2*nS, p + 3*nS, p + 4*nS,
+                    p + 5*nS, y.x(), y.y(), y.z(), rc*rc, gr.nodes().cdata(),
+                    gr.size(), 1/gr.spacing(), a
+                );
+            }
+        );
+        rho[t] = vector(a[0], a[1], a[2]);
+    }
+    return rho;
+}
+
+
 int main(int argc, char* argv[])
 {
     const std::string csvPath = (argc > 1 ? argv[1] : "localSum.csv");
     std::ofstream csv(csvPath);
     csv << "L,capsules,points,sources,evaluations,msPerSum,nsPerEvaluation,"
-        << "msPerScalarSum,speedUp,relativeDifference\n";
+        << "msPerScalarSum,speedUp,relativeDifference,cells,msSpreading,"
+        << "msSpreadingAgainstR,spreadingSpeedUp,spreadingError,"
+        << "spreadingErrorAgainstR\n";
     std::printf
     (
         "%4s %9s %8s %8s %12s %10s %10s %10s %8s %12s\n", "L", "capsules",
         "points", "sources", "evaluations", "ms/sum", "ns/eval",
         "scalar ms", "speed-up", "vs one-sided"
     );
+    std::vector<std::string> spreadRows;
 
     const scalar pi = constant::mathematical::pi;
     const screenedStokeslet G(1, 1, 3, 4);
@@ -242,11 +335,98 @@ int main(int argc, char* argv[])
             nCaps, nPoints, sources.size(), nEval, ms, ns, msScalar,
             msScalar/ms, err/size
         );
+
+        // The spreading rho_g = sum_j f_j g_alpha(|y - y_j|) at the cell
+        // centres of the scene's mesh (spacing a/2), from the sources' bins
+        // cut in eight (ggemCoupling::update), against the loop with g
+        // tabulated against r; both against the closed form of g
+        const label nx = 2*L, ny = 16;
+        pointField cells(nx*ny*nx);
+        for (label k = 0; k < nx; ++k)
+        {
+            for (label j = 0; j < ny; ++j)
+            {
+                for (label i = 0; i < nx; ++i)
+                {
+                    cells[(k*ny + j)*nx + i] =
+                        point(0.5*i + 0.25, -4 + 0.5*j + 0.25, 0.5*k + 0.25);
+                }
+            }
+        }
+        const pointBins spreadBins(bins, boolList(sources.size(), true), 2);
+        const screenedForcing forcing(G, spreadBins, sourceForces);
+        const radialTable againstR
+        (
+            [&G](const scalar r) { return G.screening(r*r); },
+            rc,
+            label(std::ceil(512*3*rc))
+        );
+        vectorField rho(cells.size()), rhoR;
+        double fastestSpread = GREAT, fastestR = GREAT;
+        elapsed = 0;
+        n = 0;
+        while (elapsed < 2 || n < 5)
+        {
+            auto start = clock::now();
+            forAll(cells, t)
+            {
+                rho[t] = forcing(cells[t]);
+            }
+            double t =
+                std::chrono::duration<double>(clock::now() - start).count();
+            fastestSpread = std::min(fastestSpread, t);
+            elapsed += t;
+            start = clock::now();
+            rhoR = spreadAgainstR(G, againstR, spreadBins, sourceForces, cells);
+            t = std::chrono::duration<double>(clock::now() - start).count();
+            fastestR = std::min(fastestR, t);
+            elapsed += t;
+            ++n;
+        }
+        double errT = 0, errR = 0, sizeRho = 0;
+        forAll(cells, t)
+        {
+            vector exact(Zero);
+            bins.forNeighbours
+            (
+                cells[t], rc,
+                [&](const label j, const vector&, const scalar r2)
+                {
+                    exact += G.screening(r2)*sourceForces[j];
+                }
+            );
+            errT = std::max(errT, double(mag(rho[t] - exact)));
+            errR = std::max(errR, double(mag(rhoR[t] - exact)));
+            sizeRho = std::max(sizeRho, double(mag(exact)));
+        }
+        char row[256];
+        std::snprintf
+        (
+            row, sizeof(row), "%4d %8d %12.1f %12.1f %9.2f %12.2e %12.2e",
+            L, cells.size(), 1e3*fastestSpread, 1e3*fastestR,
+            fastestR/fastestSpread, errT/sizeRho, errR/sizeRho
+        );
+        spreadRows.push_back(row);
+
         csv << L << ',' << nCaps << ',' << nPoints << ',' << sources.size()
             << ',' << nEval << ',' << ms << ',' << ns << ',' << msScalar
-            << ',' << msScalar/ms << ',' << err/size << '\n';
+            << ',' << msScalar/ms << ',' << err/size << ',' << cells.size()
+            << ',' << 1e3*fastestSpread << ',' << 1e3*fastestR << ','
+            << fastestR/fastestSpread << ',' << errT/sizeRho << ','
+            << errR/sizeRho << '\n';
     }
 
+    std::printf
+    (
+        "\nThe spreading at the cell centres (g against r^2, against r: the "
+        "loop before 2026-12-22)\n%4s %8s %12s %12s %9s %12s %12s\n", "L",
+        "cells", "ms", "ms against r", "speed-up", "vs exact g",
+        "against r"
+    );
+    for (const std::string& row : spreadRows)
+    {
+        std::printf("%s\n", row.c_str());
+    }
     std::printf("\nCSV: %s\n", csvPath.c_str());
     return 0;
 }

@@ -25,7 +25,8 @@ Description
     \f]
 
     with L_k the cubic Lagrange basis on the nodes -1, 0, 1, 2.  The error
-    is about h^4 max|f''''|/24; the node below r = 0 is f(h) (f is even).
+    is about h^4 max|f''''|/24; the node below r = 0 is f(h) (f is even),
+    or f(-h) for a function tabulated against r^2 (smooth through 0).
 
     Used for the radial functions of the GGEM local kernel in place of two
     erf and two exp per pair (screenedStokeslet): the local sum's cost per
@@ -76,9 +77,17 @@ public:
         radialTable();
 
         //- Tabulate the even function f (callable as f(r), r >= 0) on
-        //  [0, rMax] with nIntervals intervals
+        //  [0, rMax] with nIntervals intervals.  even = false: f is smooth
+        //  through 0 (a function of r^2 tabulated against r^2) and the
+        //  node below 0 is f(-h)
         template<class Function>
-        radialTable(const Function& f, const scalar rMax, const label nIntervals);
+        radialTable
+        (
+            const Function& f,
+            const scalar rMax,
+            const label nIntervals,
+            const bool even = true
+        );
 
 
     // Member Functions

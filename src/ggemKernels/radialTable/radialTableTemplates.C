@@ -19,7 +19,8 @@ Foam::radialTable::radialTable
 (
     const Function& f,
     const scalar rMax,
-    const label nIntervals
+    const label nIntervals,
+    const bool even
 )
 :
     n_(nIntervals),
@@ -35,8 +36,9 @@ Foam::radialTable::radialTable
     }
     forAll(f_, k)
     {
-        // Node i = k - 1; the node below 0 from evenness
-        f_[k] = f(std::abs(scalar(k - 1))*h_);
+        // Node i = k - 1; the node below 0 from evenness, or f's own
+        const scalar r = scalar(k - 1)*h_;
+        f_[k] = f(even ? std::abs(r) : r);
     }
 }
 

@@ -13,7 +13,6 @@ License
 #include "screenedForcing.H"
 #include "pairLoopClones.H"
 
-#include <cmath>
 
 // * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
 
@@ -21,7 +20,8 @@ namespace Foam
 {
 
 // sum f_s g(|x0 - x_s|) over the sources s of [first, last) within the
-// cut-off (rc2 its square); g from the table's node values (n intervals)
+// cut-off (rc2 its square); g from the node values of its table against
+// r^2 (n intervals)
 GGEM_PAIR_LOOP_CLONES
 static void addScreenedRun
 (
@@ -54,8 +54,7 @@ static void addScreenedRun
         // the table read within its range
         const double inside = (r2 < rc2);
         const double w =
-            inside
-           *radialTable::interpolate(g, n, invH, std::sqrt(r2 < rc2 ? r2 : rc2));
+            inside*radialTable::interpolate(g, n, invH, r2 < rc2 ? r2 : rc2);
         ax += w*fx[s];
         ay += w*fy[s];
         az += w*fz[s];

@@ -146,11 +146,21 @@ Foam::screenedStokeslet::screenedStokeslet
         )
     );
 
+    // g_alpha against r^2 (the spreading's loop then takes no square
+    // root), at the spacing 1/1024 in (alpha r)^2: the cubic's error is
+    // about 0.06 (alpha^2 h)^4 = 6e-14 of g(0) (unit test), below the
+    // table against r's 1e-13 (benchmarks/localSum)
+    const label nScreening = min
+    (
+        max(label(std::ceil(1024*sqr(alpha_*cutoff_))), label(256)),
+        label(1 << 17)
+    );
     screeningTable_ = radialTable
     (
-        [this](const scalar r) { return screening(r*r); },
-        cutoff_,
-        n
+        [this](const scalar r2) { return screening(r2); },
+        sqr(cutoff_),
+        nScreening,
+        false
     );
 }
 

@@ -55,9 +55,10 @@ Description
 
     The local velocity of the sums (localVelocity) and the spreading's
     weight g_alpha (screeningWithinCutoff) take the two radial functions
-    of G_l (and g_alpha) from cubic tables (radialTablePair, both read
-    together; radialTable; node spacing 1/(512 xi): relative error below
-    1e-11, unit-tested) instead of two erf and two exp per pair; local()
+    of G_l from cubic tables (radialTablePair, both read together; node
+    spacing 1/(512 xi): relative error below 1e-11, unit-tested) instead
+    of two erf and two exp per pair, and g_alpha from a table against r^2
+    (radialTable; no square root; error below 1e-13 of g(0)); local()
     is the direct evaluation.  The free-space
     velocity of G_xi (regularisedVelocity, addRegularisedPair) does the
     same within xi r < 6.5 and takes the Stokeslet beyond, where
@@ -132,7 +133,7 @@ class screenedStokeslet
         scalar regularisedRange_;
         radialTablePair regularised_;
 
-        //- g_alpha on [0, cutoff]
+        //- g_alpha against r^2 on [0, cutoff^2]
         radialTable screeningTable_;
 
 
@@ -246,7 +247,7 @@ public:
         //  spreading's weight: one table lookup instead of an exp)
         inline scalar screeningWithinCutoff(const scalar r2) const
         {
-            return screeningTable_(std::sqrt(r2));
+            return screeningTable_(r2);
         }
 
         //- The tables of G_l's A and B (for loops that evaluate them
@@ -256,7 +257,7 @@ public:
             return local_;
         }
 
-        //- The table of g_alpha on [0, cutoff]
+        //- The table of g_alpha against r^2, on [0, cutoff^2]
         const radialTable& screeningTable() const
         {
             return screeningTable_;

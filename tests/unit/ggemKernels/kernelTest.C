@@ -59,6 +59,21 @@ TEST_CASE("radialTable: exact for cubics, h^4 for smooth functions", "[kernels]"
     CHECK(e1/e2 > 12);      // 16 for a fourth-order error
     CHECK(t1(0) == Approx(1).margin(1e-14));
     CHECK(t1(2.0) == Approx(g(2.0)).margin(1e-9));
+
+    // Not even (a function of r^2 against r^2): exact for a cubic over the
+    // whole range, the first interval included (its node below 0 is the
+    // cubic's own), where the even table's fold is not
+    const radialTable tq(cubic, 2.0, 64, false), te(cubic, 2.0, 64);
+    double eq = 0, ee = 0;
+    for (int k = 0; k <= 1000; ++k)
+    {
+        const scalar r = 2.0*k/1000.0;
+        eq = std::max(eq, std::abs(tq(r) - cubic(r)));
+        ee = std::max(ee, std::abs(te(r) - cubic(r)));
+    }
+    INFO("cubic, not even: " << eq << ", even: " << ee);
+    CHECK(eq < 1e-12);
+    CHECK(ee > 1e-4);
 }
 
 
@@ -547,7 +562,7 @@ TEST_CASE("screenedStokeslet: tabulated screening function against the closed fo
             err = std::max(err, std::abs(G.screeningWithinCutoff(r*r) - G.screening(r*r))/g0);
         }
         INFO("alpha " << alpha << ": max error " << err << " of g(0)");
-        CHECK(err < 1e-11);
+        CHECK(err < 2e-13);
         CHECK(g0 == Approx(2.5*alpha*alpha*alpha/std::pow(pi, 1.5)).epsilon(1e-14));
     }
 }
