@@ -14,6 +14,8 @@ License
 #include "sphericalHarmonicSeries.H"
 #include "mathematicalConstants.H"
 
+#include <map>
+
 // * * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * //
 
 namespace
@@ -37,6 +39,72 @@ namespace
         // s = Q s' = (sz', sy', -sx')
         t = std::acos(std::max(-1.0, std::min(1.0, -sx)));
         p = std::atan2(sy, sz);
+    }
+
+    // The turned chart's coefficients as a linear map of the grid chart's:
+    // a rotation keeps each degree, so one square block per degree n over
+    // the coefficients n^2 .. (n + 1)^2 - 1, block n at the offset
+    // sum_{k < n} (2k + 1)^2, row-major.  Made once per degree L from each
+    // basis function sampled at the turned grid and analysed (the analysis
+    // is exact at degree < L, so the blocks are the whole map to
+    // round-off); a surface's turned chart is then O(L^3) instead of a
+    // series evaluation at each grid point, O(L^4).  Kept per transform
+    // (degree and grid)
+    const std::vector<double>& turnedBlocks
+    (
+        const Foam::sphericalHarmonicTransform& sht
+    )
+    {
+        static std::map<std::vector<int>, std::vector<double>> cache;
+        const int L = sht.L();
+        const std::vector<int> key{L, sht.nLat(), sht.nLon()};
+        auto it = cache.find(key);
+        if (it != cache.end())
+        {
+            return it->second;
+        }
+
+        const int nc = L*L, np = sht.nPoints();
+        std::vector<double> basis(size_t(nc)*nc, 0), grid(size_t(nc)*np);
+        for (int j = 0; j < nc; ++j)
+        {
+            basis[size_t(j)*nc + j] = 1;
+        }
+        std::vector<double> v(nc);
+        for (int i = 0; i < sht.nLat(); ++i)
+        {
+            for (int j = 0; j < sht.nLon(); ++j)
+            {
+                double t, ph;
+                fromTurned(sht.theta()[i], sht.phi()[j], t, ph);
+                Foam::sphericalHarmonicSeries::evaluate
+                (
+                    basis.data(), L, nc, t, ph, v.data()
+                );
+                const int p = i*sht.nLon() + j;
+                for (int k = 0; k < nc; ++k)
+                {
+                    grid[size_t(k)*np + p] = v[k];
+                }
+            }
+        }
+        std::vector<double> turned(size_t(nc)*nc);
+        sht.analyse(grid.data(), turned.data(), nc);
+
+        // Field k (basis function k) analysed: column k of the map
+        std::vector<double>& blocks = cache[key];
+        for (int n = 0; n < L; ++n)
+        {
+            const int first = n*n, size = 2*n + 1;
+            for (int r = 0; r < size; ++r)
+            {
+                for (int k = 0; k < size; ++k)
+                {
+                    blocks.push_back(turned[size_t(first + k)*nc + first + r]);
+                }
+            }
+        }
+        return blocks;
     }
 }
 
@@ -127,29 +195,36 @@ Foam::surfaceProjection::surfaceProjection
         }
     }
 
-    // The turned chart: both fields sampled at its grid (one series of six
-    // fields, the Legendre functions shared), analysed
-    std::vector<double> both(position_[0]);
-    both.insert(both.end(), density_[0].begin(), density_[0].end());
-    for (int i = 0; i < nLat_; ++i)
+    // The turned chart: each degree's block of the rotation applied to
+    // each field of both
+    const std::vector<double>& blocks = turnedBlocks(sht);
+    for (const bool density : {false, true})
     {
-        for (int j = 0; j < nLon_; ++j)
+        const std::vector<double>& from =
+            density ? density_[0] : position_[0];
+        std::vector<double>& to = density ? density_[1] : position_[1];
+        to.assign(3*nc, 0);
+        for (int k = 0; k < 3; ++k)
         {
-            const label p = i*nLon_ + j;
-            double t, ph;
-            fromTurned(theta_[i], phi_[j], t, ph);
-            double v[6];
-            sphericalHarmonicSeries::evaluate(both.data(), L_, 6, t, ph, v);
-            for (int k = 0; k < 6; ++k)
+            const double* a = from.data() + k*nc;
+            double* b = to.data() + k*nc;
+            const double* block = blocks.data();
+            for (int n = 0; n < L_; ++n)
             {
-                grid[k*np + p] = v[k];
+                const int first = n*n, size = 2*n + 1;
+                for (int r = 0; r < size; ++r)
+                {
+                    double sum = 0;
+                    for (int c = 0; c < size; ++c)
+                    {
+                        sum += block[r*size + c]*a[first + c];
+                    }
+                    b[first + r] = sum;
+                }
+                block += size*size;
             }
         }
     }
-    std::vector<double> turned(6*nc);
-    sht.analyse(grid.data(), turned.data(), 6);
-    position_[1].assign(turned.begin(), turned.begin() + 3*nc);
-    density_[1].assign(turned.begin() + 3*nc, turned.end());
 }
 
 

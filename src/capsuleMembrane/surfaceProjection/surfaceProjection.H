@@ -32,7 +32,8 @@ Description
     surface's size.  The (theta, phi) chart is singular at its poles, so
     the surface and the density are also expanded in a second chart, the
     parameter sphere turned by 90 degrees about y (a rotation keeps each
-    degree: exact, one analysis per surface); a start within 45 degrees
+    degree: exact; one square block per degree applied per surface, the
+    blocks made once per transform); a start within 45 degrees
     of a pole uses it.  Exact for any smooth shape of the expansion
     (spectral in the degree), not a grid-point or tangent-plane
     approximation.

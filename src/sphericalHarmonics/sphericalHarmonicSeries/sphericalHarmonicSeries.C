@@ -26,44 +26,59 @@ namespace
     // per (n, m) at n*L + m: a_nm, b_nm and e_nm of the derivative
     struct recurrence
     {
+        int L;
         std::vector<double> a, b, e, mm;
     };
 
     const recurrence& factors(const int L)
     {
+        // The last degree's factors first: a closest-point search calls
+        // with one L many times (a map lookup and three allocations per
+        // call were a fifth of its time)
+        static thread_local const recurrence* last = nullptr;
+        if (last && last->L == L)
+        {
+            return *last;
+        }
         static std::map<int, recurrence> cache;
         auto it = cache.find(L);
-        if (it != cache.end())
+        if (it == cache.end())
         {
-            return it->second;
-        }
-        recurrence& r = cache[L];
-        r.a.assign(L*L, 0);
-        r.b.assign(L*L, 0);
-        r.e.assign(L*L, 0);
-        r.mm.assign(L, 0);
-        for (int m = 0; m < L; ++m)
-        {
-            r.mm[m] = m ? std::sqrt((2.0*m + 1)/(2.0*m)) : 1/std::sqrt(2.0);
-            for (int n = m; n < L; ++n)
+            recurrence& r = cache[L];
+            r.L = L;
+            r.a.assign(L*L, 0);
+            r.b.assign(L*L, 0);
+            r.e.assign(L*L, 0);
+            r.mm.assign(L, 0);
+            for (int m = 0; m < L; ++m)
             {
-                const int k = n*L + m;
-                if (n > m)
+                r.mm[m] =
+                    m ? std::sqrt((2.0*m + 1)/(2.0*m)) : 1/std::sqrt(2.0);
+                for (int n = m; n < L; ++n)
                 {
-                    r.a[k] = std::sqrt((4.0*n*n - 1)/(double(n)*n - double(m)*m));
-                    r.b[k] = std::sqrt
+                    const int k = n*L + m;
+                    if (n > m)
+                    {
+                        r.a[k] = std::sqrt
+                        (
+                            (4.0*n*n - 1)/(double(n)*n - double(m)*m)
+                        );
+                        r.b[k] = std::sqrt
+                        (
+                            (double(n - 1)*(n - 1) - double(m)*m)
+                           /(4.0*(n - 1)*(n - 1) - 1)
+                        );
+                    }
+                    r.e[k] = std::sqrt
                     (
-                        (double(n - 1)*(n - 1) - double(m)*m)
-                       /(4.0*(n - 1)*(n - 1) - 1)
+                        (double(n)*n - double(m)*m)*(2.0*n + 1)/(2.0*n - 1)
                     );
                 }
-                r.e[k] = std::sqrt
-                (
-                    (double(n)*n - double(m)*m)*(2.0*n + 1)/(2.0*n - 1)
-                );
             }
+            it = cache.find(L);
         }
-        return r;
+        last = &it->second;
+        return *last;
     }
 }
 
@@ -88,6 +103,7 @@ void Foam::sphericalHarmonicSeries::evaluate
     const double pi = 3.14159265358979323846;
     const double t = std::min(std::max(theta, 1e-7), pi - 1e-7);
     const double c = std::cos(t), s = std::sin(t);
+    const double invS = 1/s, cotT = c*invS;
     const recurrence& R = factors(L);
     const bool dT = fT || fTT || fTP;
 
@@ -101,45 +117,76 @@ void Foam::sphericalHarmonicSeries::evaluate
         if (fPP) fPP[k] = 0;
     }
 
-    // P_n^m, d/dtheta, d2/dtheta2 of one order m (degrees m .. L-1)
-    std::vector<double> P(L), dP(L), d2P(L);
+    // P_n^m, d/dtheta, d2/dtheta2 of one order m (degrees m .. L-1), in a
+    // buffer kept between calls
+    static thread_local std::vector<double> work;
+    work.resize(3*size_t(L));
+    double* P = work.data();
+    double* dP = P + L;
+    double* d2P = dP + L;
+
+    // cos(m phi), sin(m phi) by the angle-addition recurrence
+    const double c1 = std::cos(phi), s1 = std::sin(phi);
+    double cm = 1, sm = 0;
     double Pmm = 1;
     for (int m = 0; m < L; ++m)
     {
+        if (m)
+        {
+            const double cNext = cm*c1 - sm*s1;
+            sm = sm*c1 + cm*s1;
+            cm = cNext;
+        }
         Pmm *= R.mm[m]*(m ? s : 1);
         P[m] = Pmm;
+        const double* a = R.a.data() + m;
+        const double* b = R.b.data() + m;
         for (int n = m + 1; n < L; ++n)
         {
-            const int k = n*L + m;
-            P[n] = R.a[k]*(c*P[n - 1] - (n > m + 1 ? R.b[k]*P[n - 2] : 0));
+            P[n] = a[n*L]*(c*P[n - 1] - (n > m + 1 ? b[n*L]*P[n - 2] : 0));
         }
         if (dT)
         {
+            const double* e = R.e.data() + m;
+            const double m2s2 = double(m)*m*invS*invS;
             for (int n = m; n < L; ++n)
             {
-                dP[n] = (n*c*P[n] - (n > m ? R.e[n*L + m]*P[n - 1] : 0))/s;
-                d2P[n] = -c/s*dP[n] + (double(m)*m/(s*s) - double(n)*(n + 1))*P[n];
+                dP[n] =
+                    (n*c*P[n] - (n > m ? e[n*L]*P[n - 1] : 0))*invS;
+                d2P[n] =
+                    -cotT*dP[n] + (m2s2 - double(n)*(n + 1))*P[n];
             }
         }
 
-        const double cm = std::cos(m*phi), sm = std::sin(m*phi);
+        // Each field's sums over the degrees of the cos and sin parts,
+        // combined with cos(m phi), sin(m phi) once per order
         for (int k = 0; k < nFields; ++k)
         {
             const double* cf = coeffs + size_t(k)*L*L;
+            double A0 = 0, B0 = 0, A1 = 0, B1 = 0, A2 = 0, B2 = 0;
             for (int n = m; n < L; ++n)
             {
-                const double a = cf[sphericalHarmonicTransform::index(n, m)];
-                const double b =
+                const double an = cf[sphericalHarmonicTransform::index(n, m)];
+                const double bn =
                     m ? cf[sphericalHarmonicTransform::index(n, m, true)] : 0;
-                const double ab = a*cm + b*sm;
-                const double abP = m*(b*cm - a*sm);     // d/dphi of ab
-                f[k] += P[n]*ab;
-                if (fT) fT[k] += dP[n]*ab;
-                if (fP) fP[k] += P[n]*abP;
-                if (fTT) fTT[k] += d2P[n]*ab;
-                if (fTP) fTP[k] += dP[n]*abP;
-                if (fPP) fPP[k] -= P[n]*m*m*ab;
+                A0 += P[n]*an;
+                B0 += P[n]*bn;
+                if (dT)
+                {
+                    A1 += dP[n]*an;
+                    B1 += dP[n]*bn;
+                    A2 += d2P[n]*an;
+                    B2 += d2P[n]*bn;
+                }
             }
+            const double v0 = A0*cm + B0*sm;
+            const double v1 = A1*cm + B1*sm;
+            f[k] += v0;
+            if (fT) fT[k] += v1;
+            if (fP) fP[k] += m*(B0*cm - A0*sm);
+            if (fTT) fTT[k] += A2*cm + B2*sm;
+            if (fTP) fTP[k] += m*(B1*cm - A1*sm);
+            if (fPP) fPP[k] -= double(m)*m*v0;
         }
     }
 }

@@ -166,6 +166,70 @@ TEST_CASE("sphericalHarmonicSeries: equal to the synthesis on the grid, its "
     }
     INFO("largest difference from the synthesis " << err);
     CHECK(err < 1e-12);
+
+    // The second derivatives against fourth-order central differences of
+    // the first (relative to the largest second derivative), off the grid
+    // and near a pole (the closest-point search's Newton matrix), and the
+    // values alone equal to those with the derivatives
+    double e2 = 0, size2 = 0, eValue = 0;
+    const double h = 1e-3;
+    const double w[4] = {1, -8, 8, -1};     // at -2h, -h, h, 2h; /(12 h)
+    const double o[4] = {-2, -1, 1, 2};
+    for (const double t : {0.013, 0.4, 1.3, 2.9})
+    {
+        for (const double ph : {0.2, 2.5, 5.1})
+        {
+            double v[2], vT[2], vP[2], vTT[2], vTP[2], vPP[2], only[2];
+            sphericalHarmonicSeries::evaluate
+            (
+                c.data(), L, 2, t, ph, v, vT, vP, vTT, vTP, vPP
+            );
+            sphericalHarmonicSeries::evaluate(c.data(), L, 2, t, ph, only);
+            // d/dtheta and d/dphi of (f_theta, f_phi), by differences
+            double dT[2][2] = {{0, 0}, {0, 0}}, dP[2][2] = {{0, 0}, {0, 0}};
+            for (int q = 0; q < 4; ++q)
+            {
+                double a[2], aT[2], aP[2], b[2], bT[2], bP[2];
+                sphericalHarmonicSeries::evaluate
+                (
+                    c.data(), L, 2, t + o[q]*h, ph, a, aT, aP
+                );
+                sphericalHarmonicSeries::evaluate
+                (
+                    c.data(), L, 2, t, ph + o[q]*h, b, bT, bP
+                );
+                for (int k = 0; k < 2; ++k)
+                {
+                    dT[k][0] += w[q]*aT[k]/(12*h);
+                    dT[k][1] += w[q]*aP[k]/(12*h);
+                    dP[k][0] += w[q]*bT[k]/(12*h);
+                    dP[k][1] += w[q]*bP[k]/(12*h);
+                }
+            }
+            for (int k = 0; k < 2; ++k)
+            {
+                e2 = std::max(e2, std::abs(vTT[k] - dT[k][0]));
+                e2 = std::max(e2, std::abs(vTP[k] - dT[k][1]));
+                e2 = std::max(e2, std::abs(vTP[k] - dP[k][0]));
+                e2 = std::max(e2, std::abs(vPP[k] - dP[k][1]));
+                size2 = std::max
+                (
+                    size2,
+                    std::max
+                    (
+                        std::abs(vTT[k]),
+                        std::max(std::abs(vTP[k]), std::abs(vPP[k]))
+                    )
+                );
+                eValue = std::max(eValue, std::abs(only[k] - v[k]));
+            }
+        }
+    }
+    INFO("second derivatives against differences " << e2/size2
+         << " of the largest, " << size2 << "; values alone against with "
+         << "derivatives " << eValue);
+    CHECK(e2 < 1e-8*size2);
+    CHECK(eValue == 0);
 }
 
 
