@@ -44,12 +44,12 @@ namespace
     // The turned chart's coefficients as a linear map of the grid chart's:
     // a rotation keeps each degree, so one square block per degree n over
     // the coefficients n^2 .. (n + 1)^2 - 1, block n at the offset
-    // sum_{k < n} (2k + 1)^2, row-major.  Made once per degree L from each
-    // basis function sampled at the turned grid and analysed (the analysis
-    // is exact at degree < L, so the blocks are the whole map to
-    // round-off); a surface's turned chart is then O(L^3) instead of a
-    // series evaluation at each grid point, O(L^4).  Kept per transform
-    // (degree and grid)
+    // sum_{k < n} (2k + 1)^2, row-major.  Made once per transform (degree
+    // and grid), degree by degree, from the basis functions of the degree
+    // sampled at the turned grid and analysed (the analysis is exact at
+    // degree < L, so the blocks are the whole map to round-off); a
+    // surface's turned chart is then O(L^3) instead of a series evaluation
+    // at each grid point, O(L^4)
     const std::vector<double>& turnedBlocks
     (
         const Foam::sphericalHarmonicTransform& sht
@@ -65,42 +65,38 @@ namespace
         }
 
         const int nc = L*L, np = sht.nPoints();
-        std::vector<double> basis(size_t(nc)*nc, 0), grid(size_t(nc)*np);
-        for (int j = 0; j < nc; ++j)
-        {
-            basis[size_t(j)*nc + j] = 1;
-        }
-        std::vector<double> v(nc);
-        for (int i = 0; i < sht.nLat(); ++i)
-        {
-            for (int j = 0; j < sht.nLon(); ++j)
-            {
-                double t, ph;
-                fromTurned(sht.theta()[i], sht.phi()[j], t, ph);
-                Foam::sphericalHarmonicSeries::evaluate
-                (
-                    basis.data(), L, nc, t, ph, v.data()
-                );
-                const int p = i*sht.nLon() + j;
-                for (int k = 0; k < nc; ++k)
-                {
-                    grid[size_t(k)*np + p] = v[k];
-                }
-            }
-        }
-        std::vector<double> turned(size_t(nc)*nc);
-        sht.analyse(grid.data(), turned.data(), nc);
-
-        // Field k (basis function k) analysed: column k of the map
         std::vector<double>& blocks = cache[key];
+        std::vector<double> Y, grid, turned;
         for (int n = 0; n < L; ++n)
         {
             const int first = n*n, size = 2*n + 1;
+            Y.resize((n + 1)*(n + 1));
+            grid.resize(size_t(size)*np);
+            for (int i = 0; i < sht.nLat(); ++i)
+            {
+                for (int j = 0; j < sht.nLon(); ++j)
+                {
+                    double t, ph;
+                    fromTurned(sht.theta()[i], sht.phi()[j], t, ph);
+                    Foam::sphericalHarmonicSeries::basis
+                    (
+                        n + 1, t, ph, Y.data()
+                    );
+                    const int p = i*sht.nLon() + j;
+                    for (int k = 0; k < size; ++k)
+                    {
+                        grid[size_t(k)*np + p] = Y[first + k];
+                    }
+                }
+            }
+            // Basis function first + k analysed: column k of block n
+            turned.resize(size_t(size)*nc);
+            sht.analyse(grid.data(), turned.data(), size);
             for (int r = 0; r < size; ++r)
             {
                 for (int k = 0; k < size; ++k)
                 {
-                    blocks.push_back(turned[size_t(first + k)*nc + first + r]);
+                    blocks.push_back(turned[size_t(k)*nc + first + r]);
                 }
             }
         }

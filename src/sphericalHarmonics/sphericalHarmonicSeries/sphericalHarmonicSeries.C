@@ -80,6 +80,47 @@ namespace
         last = &it->second;
         return *last;
     }
+
+    // The next order m: cos(m phi), sin(m phi) from the previous order's
+    // by angle addition (c1, s1 those of phi), and P_n^m(cos theta) of the
+    // degrees m .. L-1 into P, from the sectoral Pmm (updated)
+    inline void nextOrder
+    (
+        const recurrence& R,
+        const int L,
+        const int m,
+        const double c,
+        const double s,
+        const double c1,
+        const double s1,
+        double& cm,
+        double& sm,
+        double& Pmm,
+        double* P
+    )
+    {
+        if (m)
+        {
+            const double cNext = cm*c1 - sm*s1;
+            sm = sm*c1 + cm*s1;
+            cm = cNext;
+        }
+        Pmm *= R.mm[m]*(m ? s : 1);
+        P[m] = Pmm;
+        const double* a = R.a.data() + m;
+        const double* b = R.b.data() + m;
+        for (int n = m + 1; n < L; ++n)
+        {
+            P[n] = a[n*L]*(c*P[n - 1] - (n > m + 1 ? b[n*L]*P[n - 2] : 0));
+        }
+    }
+
+    // The colatitude kept off the poles
+    inline double offPoles(const double theta)
+    {
+        const double pi = 3.14159265358979323846;
+        return std::min(std::max(theta, 1e-7), pi - 1e-7);
+    }
 }
 
 
@@ -100,8 +141,7 @@ void Foam::sphericalHarmonicSeries::evaluate
     double* fPP
 )
 {
-    const double pi = 3.14159265358979323846;
-    const double t = std::min(std::max(theta, 1e-7), pi - 1e-7);
+    const double t = offPoles(theta);
     const double c = std::cos(t), s = std::sin(t);
     const double invS = 1/s, cotT = c*invS;
     const recurrence& R = factors(L);
@@ -131,20 +171,7 @@ void Foam::sphericalHarmonicSeries::evaluate
     double Pmm = 1;
     for (int m = 0; m < L; ++m)
     {
-        if (m)
-        {
-            const double cNext = cm*c1 - sm*s1;
-            sm = sm*c1 + cm*s1;
-            cm = cNext;
-        }
-        Pmm *= R.mm[m]*(m ? s : 1);
-        P[m] = Pmm;
-        const double* a = R.a.data() + m;
-        const double* b = R.b.data() + m;
-        for (int n = m + 1; n < L; ++n)
-        {
-            P[n] = a[n*L]*(c*P[n - 1] - (n > m + 1 ? b[n*L]*P[n - 2] : 0));
-        }
+        nextOrder(R, L, m, c, s, c1, s1, cm, sm, Pmm, P);
         if (dT)
         {
             const double* e = R.e.data() + m;
@@ -187,6 +214,36 @@ void Foam::sphericalHarmonicSeries::evaluate
             if (fTT) fTT[k] += A2*cm + B2*sm;
             if (fTP) fTP[k] += m*(B1*cm - A1*sm);
             if (fPP) fPP[k] -= double(m)*m*v0;
+        }
+    }
+}
+
+
+void Foam::sphericalHarmonicSeries::basis
+(
+    const int L,
+    const double theta,
+    const double phi,
+    double* Y
+)
+{
+    const double t = offPoles(theta);
+    const double c = std::cos(t), s = std::sin(t);
+    const double c1 = std::cos(phi), s1 = std::sin(phi);
+    const recurrence& R = factors(L);
+    static thread_local std::vector<double> P;
+    P.resize(L);
+    double cm = 1, sm = 0, Pmm = 1;
+    for (int m = 0; m < L; ++m)
+    {
+        nextOrder(R, L, m, c, s, c1, s1, cm, sm, Pmm, P.data());
+        for (int n = m; n < L; ++n)
+        {
+            Y[sphericalHarmonicTransform::index(n, m)] = P[n]*cm;
+            if (m)
+            {
+                Y[sphericalHarmonicTransform::index(n, m, true)] = P[n]*sm;
+            }
         }
     }
 }

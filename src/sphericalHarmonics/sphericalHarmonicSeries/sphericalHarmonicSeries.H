@@ -68,6 +68,17 @@ public:
             double* fTP = nullptr,
             double* fPP = nullptr
         );
+
+        //- The L^2 basis functions of degree < L at (theta, phi), in the
+        //  coefficients' layout: Y[k] is the series of the unit
+        //  coefficient k there.  Cost O(L^2)
+        static void basis
+        (
+            const int L,
+            const double theta,
+            const double phi,
+            double* Y
+        );
 };
 
 

@@ -169,9 +169,10 @@ TEST_CASE("sphericalHarmonicSeries: equal to the synthesis on the grid, its "
 
     // The second derivatives against fourth-order central differences of
     // the first (relative to the largest second derivative), off the grid
-    // and near a pole (the closest-point search's Newton matrix), and the
-    // values alone equal to those with the derivatives
-    double e2 = 0, size2 = 0, eValue = 0;
+    // and near a pole (the closest-point search's Newton matrix), the
+    // values alone equal to those with the derivatives, and the basis
+    // functions summed with the coefficients equal to the series
+    double e2 = 0, size2 = 0, eValue = 0, eBasis = 0;
     const double h = 1e-3;
     const double w[4] = {1, -8, 8, -1};     // at -2h, -h, h, 2h; /(12 h)
     const double o[4] = {-2, -1, 1, 2};
@@ -185,6 +186,18 @@ TEST_CASE("sphericalHarmonicSeries: equal to the synthesis on the grid, its "
                 c.data(), L, 2, t, ph, v, vT, vP, vTT, vTP, vPP
             );
             sphericalHarmonicSeries::evaluate(c.data(), L, 2, t, ph, only);
+            // The basis functions there, summed with the coefficients
+            std::vector<double> Y(L*L);
+            sphericalHarmonicSeries::basis(L, t, ph, Y.data());
+            for (int k = 0; k < 2; ++k)
+            {
+                double sum = 0;
+                for (int j = 0; j < L*L; ++j)
+                {
+                    sum += c[k*L*L + j]*Y[j];
+                }
+                eBasis = std::max(eBasis, std::abs(sum - v[k]));
+            }
             // d/dtheta and d/dphi of (f_theta, f_phi), by differences
             double dT[2][2] = {{0, 0}, {0, 0}}, dP[2][2] = {{0, 0}, {0, 0}};
             for (int q = 0; q < 4; ++q)
@@ -227,9 +240,10 @@ TEST_CASE("sphericalHarmonicSeries: equal to the synthesis on the grid, its "
     }
     INFO("second derivatives against differences " << e2/size2
          << " of the largest, " << size2 << "; values alone against with "
-         << "derivatives " << eValue);
+         << "derivatives " << eValue << "; the basis summed " << eBasis);
     CHECK(e2 < 1e-8*size2);
     CHECK(eValue == 0);
+    CHECK(eBasis < 1e-12);
 }
 
 
