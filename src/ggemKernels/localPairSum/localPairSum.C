@@ -11,7 +11,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "localPairSum.H"
-#include "pairLoopClones.H"
+#include "symmetricPairLoop.H"
 
 #include <vector>
 
@@ -34,11 +34,7 @@ class sourceComponents
 public:
 
     // Pointers to the components from source s on
-    struct run
-    {
-        const double *px, *py, *pz, *fx, *fy, *fz;
-        double *ux, *uy, *uz;
-    };
+    typedef pairComponents run;
 
     sourceComponents
     (
@@ -91,80 +87,10 @@ public:
 } // End anonymous namespace
 
 
-// G_l = A I + B r r at |r|^2 = r2, zero beyond the cut-off (rc2 its
-// square: a mask, not a branch, the table read within its range; ab, n,
-// invH the table's nodes, intervals and inverse spacing); returns 1 within
-// the cut-off, else 0
-static inline double localRadial
-(
-    const double r2,
-    const double rc2,
-    const double* ab, const label n, const double invH,
-    double& A,
-    double& B
-)
-{
-    const double inside = (r2 < rc2);
-    radialTablePair::interpolate
-    (
-        ab, n, invH, std::sqrt(r2 < rc2 ? r2 : rc2), A, B
-    );
-    A *= inside;
-    B *= inside;
-    return inside;
-}
-
-
-// The pairs of the target at x with the real points of a run (all after
-// it in the bins' order): a += G_l(r).f_j, and G_l(r).f_i to the points';
-// returns the number within the cut-off (rc2 its square)
-GGEM_PAIR_LOOP_CLONES
-static double addRealPairs
-(
-    const label m,
-    const sourceComponents::run& c,
-    const point& x,
-    const vector& f,
-    const double rc2,
-    const double* ab, const label n, const double invH,
-    double a[3]
-)
-{
-    const double x0 = x.x(), y0 = x.y(), z0 = x.z();
-    const double fix = f.x(), fiy = f.y(), fiz = f.z();
-    const double *px = c.px, *py = c.py, *pz = c.pz;
-    const double *fx = c.fx, *fy = c.fy, *fz = c.fz;
-    double *ux = c.ux, *uy = c.uy, *uz = c.uz;
-    double ax = 0, ay = 0, az = 0, count = 0;
-    #pragma omp simd reduction(+:ax, ay, az, count)
-    for (label s = 0; s < m; ++s)
-    {
-        const double rx = x0 - px[s], ry = y0 - py[s], rz = z0 - pz[s];
-        double A, B;
-        count += localRadial
-        (
-            rx*rx + ry*ry + rz*rz, rc2, ab, n, invH, A, B
-        );
-        const double bj = B*(rx*fx[s] + ry*fy[s] + rz*fz[s]);
-        ax += A*fx[s] + bj*rx;
-        ay += A*fy[s] + bj*ry;
-        az += A*fz[s] + bj*rz;
-        const double bi = B*(rx*fix + ry*fiy + rz*fiz);
-        ux[s] += A*fix + bi*rx;
-        uy[s] += A*fiy + bi*ry;
-        uz[s] += A*fiz + bi*rz;
-    }
-    a[0] += ax;
-    a[1] += ay;
-    a[2] += az;
-    return count;
-}
-
-
 // The images and fixed forces of a run, one-sided: a += G_l(r).f_j (an
 // image's mirror pair is its point's own, as it holds the images within
 // the cut-off of its targets); returns the number within the cut-off
-// (a loop of its own: addRealPairs with its other half under a flag ran
+// (a loop of its own: addSymmetricPairs with its other half under a flag ran
 // at 0.84-0.93 times the scalar sum's speed, its masked stores costing
 // these runs the pairs' arithmetic; benchmarks/localSum)
 GGEM_PAIR_LOOP_CLONES
@@ -187,7 +113,7 @@ static double addOneSided
     {
         const double rx = x0 - px[s], ry = y0 - py[s], rz = z0 - pz[s];
         double A, B;
-        count += localRadial
+        count += maskedRadial
         (
             rx*rx + ry*ry + rz*rz, rc2, ab, n, invH, A, B
         );
@@ -297,7 +223,7 @@ Foam::tmp<Foam::vectorField> Foam::localPairSum
                 const label s0 = max(first, q + 1);
                 if (s0 < last)
                 {
-                    count += addRealPairs
+                    count += addSymmetricPairs
                     (
                         last - s0, R.at(s0), xi, fi, rc2, ab, n, invH, a
                     );

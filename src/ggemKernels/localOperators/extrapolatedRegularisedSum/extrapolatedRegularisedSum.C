@@ -12,6 +12,7 @@ License
 
 #include "extrapolatedRegularisedSum.H"
 #include "mathematicalConstants.H"
+#include "symmetricPairLoop.H"
 #include "addToRunTimeSelectionTable.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
@@ -43,8 +44,7 @@ Foam::localOperators::extrapolatedRegularisedSum::extrapolatedRegularisedSum
     xi2_(kernel.xi()/std::sqrt(2.0)),
     w2_(-1/(2*std::sqrt(2.0) - 1)),
     range_(5/xi2_),
-    A_(),
-    B_()
+    AB_()
 {
     // w1/xi + w2/xi2 in units of 1/xi
     analyticWeight_ = (1 - w2_) + w2_*std::sqrt(2.0);
@@ -52,30 +52,33 @@ Foam::localOperators::extrapolatedRegularisedSum::extrapolatedRegularisedSum
     const scalar xi = kernel.xi();
     const scalar c = w2_/(8*constant::mathematical::pi*kernel.viscosity());
     const label n = label(std::ceil(512*xi*range_));
-    A_ = radialTable
+    AB_ = radialTablePair
     (
-        [=](const scalar r)
-        {
-            scalar A1, B1, A2, B2;
-            screenedStokeslet::radial(xi, r, A1, B1);
-            screenedStokeslet::radial(xi2_, r, A2, B2);
-            return c*(A2 - A1);
-        },
-        range_,
-        n
-    );
-    B_ = radialTable
-    (
-        [=](const scalar r)
-        {
-            return c*
-            (
-                screenedStokeslet::radialBOverR2(xi2_, r)
-              - screenedStokeslet::radialBOverR2(xi, r)
-            );
-        },
-        range_,
-        n
+        radialTable
+        (
+            [=](const scalar r)
+            {
+                scalar A1, B1, A2, B2;
+                screenedStokeslet::radial(xi, r, A1, B1);
+                screenedStokeslet::radial(xi2_, r, A2, B2);
+                return c*(A2 - A1);
+            },
+            range_,
+            n
+        ),
+        radialTable
+        (
+            [=](const scalar r)
+            {
+                return c*
+                (
+                    screenedStokeslet::radialBOverR2(xi2_, r)
+                  - screenedStokeslet::radialBOverR2(xi, r)
+                );
+            },
+            range_,
+            n
+        )
     );
 }
 
@@ -106,26 +109,41 @@ void Foam::localOperators::extrapolatedRegularisedSum::correctOwnSurface
     UList<vector>& u
 ) const
 {
-    // The difference kernel between the two widths, each pair once
-    const scalar range2 = range_*range_;
-    const scalar A0 = A_(0);
-    forAll(x, i)
+    // The difference kernel between the two widths, each pair once, in
+    // the vector loop of the local sum (the points by component, each
+    // point's pairs with those after it)
+    const label np = x.size();
+    std::vector<double> c(9*std::size_t(np), 0.0);
+    for (label j = 0; j < np; ++j)
     {
-        vector ui(A0*F[i]);
-        for (label j = i + 1; j < x.size(); ++j)
+        for (direction d = 0; d < 3; ++d)
         {
-            const vector r(x[i] - x[j]);
-            const scalar r2 = magSqr(r);
-            if (r2 < range2)
-            {
-                const scalar mr = std::sqrt(r2);
-                const scalar A = A_(mr);
-                const scalar B = B_(mr);
-                ui += A*F[j] + (B*(r & F[j]))*r;
-                u[j] += A*F[i] + (B*(r & F[i]))*r;
-            }
+            c[d*np + j] = x[j][d];
+            c[(3 + d)*np + j] = F[j][d];
         }
-        u[i] += ui;
+    }
+    scalar A0, B0;
+    AB_.evaluate(0, A0, B0);
+    for (label i = 0; i < np; ++i)
+    {
+        double* ci = c.data() + i + 1;
+        const pairComponents after
+        {
+            ci, ci + np, ci + 2*np, ci + 3*np, ci + 4*np, ci + 5*np,
+            ci + 6*np, ci + 7*np, ci + 8*np
+        };
+        double a[3] = {0, 0, 0};
+        addSymmetricPairs
+        (
+            np - i - 1, after, x[i], F[i], range_*range_, AB_.nodes(),
+            AB_.size(), AB_.inverseSpacing(), a
+        );
+        u[i] += A0*F[i] + vector(a[0], a[1], a[2]);
+    }
+    const double* ux = c.data() + 6*np;
+    for (label j = 0; j < np; ++j)
+    {
+        u[j] += vector(ux[j], ux[np + j], ux[2*np + j]);
     }
 
     // The analytic first-order term of the combination

@@ -45,7 +45,7 @@ SourceFiles
 #define extrapolatedRegularisedSum_H
 
 #include "correctedRegularisedSum.H"
-#include "radialTable.H"
+#include "radialTablePair.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -73,9 +73,9 @@ class extrapolatedRegularisedSum
         //- Range of the difference kernel
         scalar range_;
 
-        //- Radial functions of w2 (G_xi2 - G_xi) = A I + B r r
-        radialTable A_;
-        radialTable B_;
+        //- Radial functions of w2 (G_xi2 - G_xi) = A I + B r r, read
+        //  together
+        radialTablePair AB_;
 
 
 public:
