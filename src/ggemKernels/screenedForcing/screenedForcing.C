@@ -13,7 +13,6 @@ License
 #include "screenedForcing.H"
 #include "pairLoopClones.H"
 
-
 // * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * * //
 
 namespace Foam

@@ -33,8 +33,7 @@ namespace
     const recurrence& factors(const int L)
     {
         // The last degree's factors first: a closest-point search calls
-        // with one L many times (a map lookup and three allocations per
-        // call were a fifth of its time)
+        // with one L many times, so it takes no map lookup per call
         static thread_local const recurrence* last = nullptr;
         if (last && last->L == L)
         {
