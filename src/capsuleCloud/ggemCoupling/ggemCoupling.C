@@ -40,6 +40,7 @@ Foam::ggemCoupling::ggemCoupling
     sourceForces_(),
     sourceBins_(),
     sourceBounds_(),
+    refinedSourceBins_(),
     nPointSources_(0),
     nPoints_(0),
     rankBoxes_(),
@@ -164,6 +165,7 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
         sourceForces_.clear();
         sourceBins_.clear();
         sourceBounds_ = boundBox();
+        refinedSourceBins_.clear();
         pairTargets_.clear();
         shifts_ = List<vector>(1, Zero);
         rhoGlobal_.primitiveFieldRef() = Zero;
@@ -276,11 +278,14 @@ void Foam::ggemCoupling::update(const PtrList<capsule>& capsules)
     // the cut-off for its vector loop (the suspension box L = 16: 200
     // against 234 ms per step; cut in 27, 223-314 ms)
     vectorField& rho = rhoGlobal_.primitiveFieldRef();
-    const pointBins spreadBins
+    refinedSourceBins_.reset
     (
-        *sourceBins_, boolList(sources_.size(), true), 2
+        new pointBins(*sourceBins_, boolList(sources_.size(), true), 2)
     );
-    const screenedForcing forcing(kernel_, spreadBins, sourceForces_);
+    const screenedForcing forcing
+    (
+        kernel_, *refinedSourceBins_, sourceForces_
+    );
     const volVectorField& C = rhoGlobal_.mesh().C();
     forAll(rho, celli)
     {

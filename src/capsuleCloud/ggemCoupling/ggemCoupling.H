@@ -133,6 +133,10 @@ class ggemCoupling
         vectorField sourceForces_;
         autoPtr<pointBins> sourceBins_;
         boundBox sourceBounds_;
+
+        //- The sources in sourceBins_' bins cut in eight: the spreading's
+        //  and the wall correction's vector loops
+        autoPtr<pointBins> refinedSourceBins_;
         label nPointSources_;
         label nPoints_;
 

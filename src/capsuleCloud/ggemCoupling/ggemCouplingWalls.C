@@ -16,6 +16,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "ggemCoupling.H"
+#include "localPairSum.H"
 #include "ggemCorrectedBoundary.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
@@ -110,22 +111,16 @@ void Foam::ggemCoupling::computeWallCorrections() const
             continue;
         }
 
+        // u_l at the faces: each face the sum over the sources within the
+        // cut-off (the vector loop of the local sum, in the spreading's
+        // refined bins)
+        uRef += localVelocityAt
+        (
+            G, *refinedSourceBins_, sourceForces_, p.Cf()
+        );
         if (!faceBins_.set(patchi))
         {
             faceBins_.set(patchi, new pointBins(p.Cf(), G.cutoff()));
-        }
-        forAll(sources_, i)
-        {
-            const vector& f = sourceForces_[i];
-            faceBins_[patchi].forNeighbours
-            (
-                sources_[i],
-                G.cutoff(),
-                [&](const label facei, const vector& r, const scalar)
-                {
-                    uRef[facei] += G.localVelocity(r, f);
-                }
-            );
         }
 
         // Faces within a few 1/xi of a membrane (every capsule: the faces

@@ -254,4 +254,45 @@ Foam::tmp<Foam::vectorField> Foam::localPairSum
 }
 
 
+Foam::tmp<Foam::vectorField> Foam::localVelocityAt
+(
+    const screenedStokeslet& G,
+    const pointBins& bins,
+    const UList<vector>& sourceForces,
+    const UList<point>& targets
+)
+{
+    tmp<vectorField> tu(new vectorField(targets.size(), Zero));
+    if (bins.size() == 0)
+    {
+        return tu;
+    }
+    vectorField& u = tu.ref();
+    sourceComponents S(bins, sourceForces, identity(bins.size()), false);
+    const radialTablePair& table = G.localTable();
+    const double* ab = table.nodes();
+    const label n = table.size();
+    const double invH = table.inverseSpacing();
+    const double rc = G.cutoff();
+    forAll(targets, t)
+    {
+        double a[3] = {0, 0, 0};
+        bins.forNeighbourRuns
+        (
+            targets[t], rc,
+            [&](const label first, const label last)
+            {
+                addOneSided
+                (
+                    last - first, S.at(first), targets[t], rc*rc, ab, n,
+                    invH, a
+                );
+            }
+        );
+        u[t] = vector(a[0], a[1], a[2]);
+    }
+    return tu;
+}
+
+
 // ************************************************************************* //

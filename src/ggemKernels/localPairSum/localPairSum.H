@@ -102,6 +102,18 @@ tmp<vectorField> localPairSum
     labelUList* evaluated = nullptr
 );
 
+//- u_l at any targets (wall faces) from the sources in bins with their
+//  forces, one-sided: each target the sum over the sources within the
+//  cut-off, in the same vector loop (bins refined as for the spreading
+//  read fewer candidates beyond the cut-off)
+tmp<vectorField> localVelocityAt
+(
+    const screenedStokeslet& G,
+    const pointBins& bins,
+    const UList<vector>& sourceForces,
+    const UList<point>& targets
+);
+
 } // End namespace Foam
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -315,6 +315,59 @@ TEST_CASE("pointBins: the neighbours are those of brute force, any bin size, of 
 
 
 
+TEST_CASE("localVelocityAt: u_l at any targets equals the direct sum over "
+          "every source within the cut-off", "[kernels]")
+{
+    // Sources in a 4 x 4 x 4 box (cut-off 2); targets inside it, near and
+    // beyond its faces, and beyond the cut-off of every source (zero), in
+    // the bins of half the cut-off and in those bins cut in eight
+    const screenedStokeslet G(1.0, 1.0, 3.0, 2.0);
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u01(0, 1);
+    pointField y(400);
+    vectorField f(y.size());
+    forAll(y, j)
+    {
+        y[j] = point(4*u01(rng), 4*u01(rng), 4*u01(rng));
+        f[j] = vector(u01(rng) - 0.5, u01(rng) - 0.5, u01(rng) - 0.5);
+    }
+    pointField targets(200);
+    forAll(targets, t)
+    {
+        targets[t] = point(-3 + 10*u01(rng), -3 + 10*u01(rng), 4*u01(rng));
+    }
+    const pointBins bins(y, 1.0);
+    const pointBins refined(bins, boolList(y.size(), true), 2);
+    for (const pointBins* b : {&bins, &refined})
+    {
+        const vectorField u(localVelocityAt(G, *b, f, targets));
+        double err = 0, size = 0;
+        label zero = 0;
+        forAll(targets, t)
+        {
+            vector direct(Zero);
+            bool reached = false;
+            forAll(y, j)
+            {
+                const vector r(targets[t] - y[j]);
+                if (magSqr(r) < sqr(G.cutoff()))
+                {
+                    direct += G.local(r) & f[j];
+                    reached = true;
+                }
+            }
+            zero += !reached && u[t] == vector::zero;
+            err = std::max(err, double(mag(u[t] - direct)));
+            size = std::max(size, double(mag(direct)));
+        }
+        INFO("largest difference " << err/size << " of the largest, "
+             << zero << " targets out of reach");
+        CHECK(err < 1e-10*size);
+        CHECK(zero > 10);
+    }
+}
+
+
 TEST_CASE("localPairSum: the symmetric pair sum equals the one-sided sum, images included", "[kernels]")
 {
     // 300 points in a 4 x 4 x 4 box periodic in x and z (cut-off 2 spans
